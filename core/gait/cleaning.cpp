@@ -24,6 +24,7 @@ StandingDetector::StandingDetector(const CleaningParams& params, double rateHz)
 bool StandingDetector::windowStill() const {
   if (recent_.size() < window_) return false;
   const double n = static_cast<double>(recent_.size());
+  int working = 0;
   for (int s = 0; s < kSegmentCount; ++s) {
     Eigen::Vector3d sumG = Eigen::Vector3d::Zero(), sumG2 = Eigen::Vector3d::Zero();
     Eigen::Vector3d sumA = Eigen::Vector3d::Zero(), sumA2 = Eigen::Vector3d::Zero();
@@ -36,12 +37,19 @@ bool StandingDetector::windowStill() const {
     }
     const Eigen::Vector3d varG = (sumG2 - sumG.cwiseProduct(sumG) / n) / (n - 1.0);
     const Eigen::Vector3d varA = (sumA2 - sumA.cwiseProduct(sumA) / n) / (n - 1.0);
+    // A MEMS sensor always shows some noise: one whose six channels do not change at all is dead
+    // (findSensorFaults names it), and must not keep the other three from their calibration.
+    const bool dead = std::all_of(recent_.begin(), recent_.end(), [&](const Frame& f) {
+      return gyrOf(f, s) == gyrOf(recent_.front(), s) && accOf(f, s) == accOf(recent_.front(), s);
+    });
+    if (dead) continue;
+    ++working;
     if (varG.maxCoeff() > p_.stillGyrSdRadS * p_.stillGyrSdRadS) return false;
     if (varA.maxCoeff() > p_.stillAccSdMs2 * p_.stillAccSdMs2) return false;
     // A sensor reading no gravity at all is not standing still, it is not working.
     if ((sumA / n).norm() < 0.5 * 9.80665) return false;
   }
-  return true;
+  return working > 0;
 }
 
 StandingCalibration StandingDetector::make(std::size_t endPosition) const {
@@ -128,7 +136,9 @@ SensorFaults findSensorFaults(const Recording& recording) {
   if (n < 3) return out;
   for (int s = 0; s < kSegmentCount; ++s) {
     const auto si = static_cast<std::size_t>(s);
-    const std::string name(segmentName(static_cast<Segment>(s)));
+    // Warnings are read by people: "left shank", not the file formats' "left_shank".
+    std::string name(segmentName(static_cast<Segment>(s)));
+    std::replace(name.begin(), name.end(), '_', ' ');
     // Flat: every channel constant over the whole recording. A working MEMS sensor always shows
     // noise of at least one quantisation step, so exact constancy means a dead or stuck sensor.
     bool flat = true;

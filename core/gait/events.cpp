@@ -174,7 +174,20 @@ SideEventPositions detectShankGyroEvents(const std::vector<double>& lateralRateR
     // Foot strike: the trough after the swing, as the forward rotation is braked, then the
     // heel's impact just after it.
     const std::size_t fsHi = std::min(next, p + fsSearch + 1);
-    std::size_t fs = argMin(lateralRateRadS, p + 1, fsHi);
+    // The first deep trough (as for toe off, within 30 % of the window's lowest value from the
+    // peak): a slow or affected leg may brake deeper later in its loading response, after the
+    // strike.
+    const std::size_t fsDeepest = argMin(lateralRateRadS, p + 1, fsHi);
+    std::size_t fs = fsDeepest;
+    if (fsDeepest > p) {
+      const double fsLevel = lateralRateRadS[fsDeepest] + 0.3 * (lateralRateRadS[p] - lateralRateRadS[fsDeepest]);
+      for (std::size_t k : localMinima(lateralRateRadS, p + 1, fsHi)) {
+        if (lateralRateRadS[k] <= fsLevel) {
+          fs = k;
+          break;
+        }
+      }
+    }
     const bool fsFound = fs > p && fs + 1 < fsHi;
     double fsPos = refine(lateralRateRadS, fs, params.subSampleTiming);
     if (fsFound && params.refineFootStrikeByImpact && accNormMs2.size() >= end) {

@@ -3,6 +3,7 @@
 #include "core/gait/math.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -374,6 +375,21 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
   std::vector<std::size_t> saturated; // all sensors' saturated frames, sorted
   for (const auto& v : in.faults->saturatedFrames) saturated.insert(saturated.end(), v.begin(), v.end());
   std::sort(saturated.begin(), saturated.end());
+  // Every stride's integration needs some drift removed (a tilt error of 1 deg alone leaves
+  // 0.17 m/s^2); how much depends on the sensors and the subject. A stride is flagged when its
+  // correction stands out from its own leg's strides, and never below the absolute floor.
+  std::array<double, 2> driftLimitMs{sp.driftFlagMs, sp.driftFlagMs};
+  for (Side side : kBothSides) {
+    std::vector<double> corrections;
+    for (const StanceToStance& integ : legs[static_cast<std::size_t>(index(side))].legs)
+      if (integ.valid) corrections.push_back(integ.velocityCorrectionMs);
+    if (corrections.size() < 5) continue;
+    const double mid = median(corrections);
+    std::vector<double> dev;
+    for (double c : corrections) dev.push_back(std::abs(c - mid));
+    driftLimitMs[static_cast<std::size_t>(index(side))] =
+        std::max(sp.driftFlagMs, mid + sp.driftFlagMads * 1.4826 * median(dev));
+  }
   for (std::size_t r = 0; r < refs.size(); ++r) {
     const StrideRef& ref = refs[r];
     const LegTrack& S = legs[static_cast<std::size_t>(index(ref.side))];
@@ -396,7 +412,8 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
     const StanceToStance& integ = S.legs[ref.j];
     if (integ.valid) {
       st.strideLengthM = horizontal(integ.endFlatM - integ.startFlatM).norm();
-      if (integ.velocityCorrectionMs > sp.driftFlagMs) st.quality |= kQualityIntegrationDrift;
+      if (integ.velocityCorrectionMs > driftLimitMs[static_cast<std::size_t>(index(ref.side))])
+        st.quality |= kQualityIntegrationDrift;
     }
     const Eigen::Vector3d sa = S.footprints[ref.j], sb = S.footprints[ref.j + 1];
     const Eigen::Vector3d dir = horizontal(sb - sa);

@@ -149,7 +149,9 @@ StanceToStance integrateBetweenStances(const SegmentMotion& motion, const Stance
   // [cnt, -st; st, -stt] [v0; e] = [sr; str]
   const Eigen::Vector3d e0 = (st * sr - cnt * str) / det;
   const Eigen::Vector3d v0 = (sr + e0 * st) / cnt;
-  out.velocityCorrectionMs = std::max((v0).norm(), (e0 * (static_cast<double>(m - 1) * dt)).norm());
+  // The drift removed over the stride; v0 is not part of it, since it holds the foot's true
+  // rotation-induced velocity (omega x r) at the start window.
+  out.velocityCorrectionMs = (e0 * (static_cast<double>(m - 1) * dt)).norm();
   // Positions of the sensor, then of the ankle (the sensor minus the lever arm, rotated).
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
   out.ankleM.resize(m);

@@ -42,7 +42,10 @@ struct SpatialParams {
   double populationShankM = 0.42;
   double populationHipWidthM = 0.18; // hip joint centre distance, adult population value
   double ankleHeightM = 0.08;        // ankle joint centre above the ground, population value
-  double driftFlagMs = 0.3;          // a zero-velocity correction above this flags the stride
+  // A stride's drift correction (m/s over the stride) flags it above max(driftFlagMs, median +
+  // driftFlagMads robust sd) of its leg's strides: outliers against the recording's own level.
+  double driftFlagMs = 0.3;
+  double driftFlagMads = 3.5;
 };
 
 // One stance of one foot, in fractional frame positions, with the mid-stance window whose

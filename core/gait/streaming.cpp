@@ -60,6 +60,9 @@ struct StreamingAnalyzer::Impl {
   std::array<std::deque<Eigen::Quaterniond>, kSegmentCount> qRef;
   std::array<std::deque<Eigen::Vector3d>, kSegmentCount> gyrRef, accRef;
   std::array<std::deque<double>, 2> lateralRate, accNorm; // by Side, once aligned
+  // The shanks' lateral rate unfiltered: the event detector filters it forwards and backwards
+  // over the history, as offline, so live and offline events agree.
+  std::array<std::deque<double>, 2> lateralRateRaw;
   std::deque<bool> walkingFlags;
   RunningMean walkingPower;
 
@@ -121,6 +124,7 @@ struct StreamingAnalyzer::Impl {
       }
       for (std::size_t side = 0; side < 2; ++side) {
         if (lateralRate[side].size() > keep) lateralRate[side].pop_front();
+        if (lateralRateRaw[side].size() > keep) lateralRateRaw[side].pop_front();
         if (accNorm[side].size() > keep) accNorm[side].pop_front();
       }
       ++historyStart;
@@ -210,9 +214,13 @@ struct StreamingAnalyzer::Impl {
       const auto si = static_cast<std::size_t>(index(side));
       const auto shank = static_cast<std::size_t>(index(shankOf(side)));
       lateralRate[si].clear();
-      for (const Eigen::Vector3d& g : gyrRef[shank])
-        lateralRate[si].push_back(lateralFilter[si].step((refToGlobal[shank] * g).x()));
+      lateralRateRaw[si].clear();
+      for (const Eigen::Vector3d& g : gyrRef[shank]) {
+        lateralRateRaw[si].push_back((refToGlobal[shank] * g).x());
+        lateralRate[si].push_back(lateralFilter[si].step(lateralRateRaw[si].back()));
+      }
       lateralRate[si].pop_back(); // track() adds the newest
+      lateralRateRaw[si].pop_back();
     }
     aligned = true;
     state = State::Tracking;
@@ -249,7 +257,8 @@ struct StreamingAnalyzer::Impl {
       const auto si = static_cast<std::size_t>(index(side));
       const auto shank = static_cast<std::size_t>(index(shankOf(side)));
       const Eigen::Vector3d gyrGlobal = refToGlobal[shank] * gyrRef[shank].back();
-      lateral[si] = lateralFilter[si].step(gyrGlobal.dot(right));
+      lateralRateRaw[si].push_back(gyrGlobal.dot(right));
+      lateral[si] = lateralFilter[si].step(lateralRateRaw[si].back());
       lateralRate[si].push_back(lateral[si]);
     }
     // Anchor: the foot whose shank swings forward least is on the ground (the swinging shank
@@ -325,17 +334,10 @@ struct StreamingAnalyzer::Impl {
     const double horizon = static_cast<double>(n) - 0.5 * cycleS * rate;
     for (Side side : kBothSides) {
       const auto si = static_cast<std::size_t>(index(side));
-      // The causal low-pass delays the rate by its group delay, sqrt(2) / (2 pi fc) at low
-      // frequencies for this Butterworth: read it that much later to line up with the raw signals.
-      std::vector<double> lat(lateralRate[si].begin(), lateralRate[si].end());
-      if (p.cleaning.lowPassCutoffHz > 0.0) {
-        const auto delay =
-            static_cast<std::size_t>(std::lround(std::sqrt(2.0) / (2.0 * kPi * p.cleaning.lowPassCutoffHz) * rate));
-        if (delay > 0 && delay < lat.size()) {
-          lat.erase(lat.begin(), lat.begin() + static_cast<std::ptrdiff_t>(delay));
-          lat.insert(lat.end(), delay, lat.back());
-        }
-      }
+      // Zero-phase over the history, as offline: the filter's end effects last a few samples,
+      // far inside the half cycle of look-ahead the events wait for.
+      std::vector<double> lat(lateralRateRaw[si].begin(), lateralRateRaw[si].end());
+      if (p.cleaning.lowPassCutoffHz > 0.0) filtFilt(lat, p.cleaning.lowPassCutoffHz, rate);
       const std::vector<double> acc(accNorm[si].begin(), accNorm[si].end());
       const SideEventPositions ev = detectShankGyroEvents(lat, acc, walking, cycleS, rate, p.events, 0, n);
       const double minGap = 0.4 * cycleS * rate;

@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The whole pipeline on simulated walks with known truth: a fast slice of the accuracy benchmark
+// (bounds a little above what benchmarks/accuracy measured, so that a regression fails), the
+// invariances the method promises (any mounting, either first foot, 50 to 1000 Hz), the live
+// analysis against the offline one, and recordings that cannot be analysed as usual.
+#include "benchmarks/accuracy/compare.h"
+#include "core/gait/pipeline.h"
+#include "core/sim/simulate.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace gt;
+
+namespace {
+
+struct Run {
+  sim::Simulation sim;
+  AnalysisResult estimate;
+  eval::Comparison cmp;
+};
+
+Run runScenario(const sim::Scenario& sc, std::uint64_t seed) {
+  Run r;
+  r.sim = sim::simulate(sc, seed);
+  r.estimate = analyze(r.sim.recording);
+  r.cmp = eval::compare(r.sim.truth, r.estimate);
+  return r;
+}
+
+double worst(const std::array<double, kSegmentCount>& v) { return *std::max_element(v.begin(), v.end()); }
+
+bool anyWarningContains(const AnalysisResult& r, const char* text) {
+  return std::any_of(r.warnings.begin(), r.warnings.end(),
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+void logFigures(const char* what, const eval::Comparison& c) {
+  qInfo("%s: sagittal %.2f frontal %.2f heading %.2f knee %.2f/%.2f deg, stride %.2f %%, cycle %.2f %%, "
+        "distance %.2f %%, TO %.0f ms FS %.0f ms, strides %d/%d (est %d)",
+        what, worst(c.sagittalRmsDeg), worst(c.frontalRmsDeg), worst(c.headingErrorDeg), c.kneeRmsDeg[0],
+        c.kneeRmsDeg[1], eval::mean(c.strideLengthErrorPct), c.meanCycleErrorPct, c.distanceErrorPct,
+        1e3 * c.toeOff.medianAbsS(), 1e3 * c.footStrike.medianAbsS(), c.matchedStrides, c.truthStrides,
+        c.estimateStrides);
+}
+
+} // namespace
+
+class TestPipeline : public QObject {
+  Q_OBJECT
+private slots:
+  // The regression slice. benchmarks/accuracy measured on this scenario (docs/accuracy.md):
+  // angles ~2 deg, knee ~2.5 deg, stride ~3-6 %, events ~10-50 ms; each bound is about 1.5 times
+  // that, so a real regression fails while seed-to-seed scatter does not.
+  void normalStraight_staysWithinTheBenchmarksFigures() {
+    const Run r = runScenario(sim::scenario("normal-straight"), 7);
+    logFigures("normal-straight", r.cmp);
+    QVERIFY(r.cmp.missing.empty());
+    QCOMPARE(r.cmp.matchedStrides, r.cmp.truthStrides);
+    QVERIFY(r.cmp.estimateStrides <= r.cmp.truthStrides);
+    QVERIFY(worst(r.cmp.sagittalRmsDeg) < 3.5);
+    QVERIFY(worst(r.cmp.frontalRmsDeg) < 3.5);
+    QVERIFY(worst(r.cmp.headingErrorDeg) < 4.0);
+    QVERIFY(std::max(r.cmp.kneeRmsDeg[0], r.cmp.kneeRmsDeg[1]) < 4.0);
+    QVERIFY(eval::mean(r.cmp.strideLengthErrorPct) < 8.0);
+    QVERIFY(std::abs(r.cmp.distanceErrorPct) < 6.0);
+    QVERIFY(r.cmp.meanCycleErrorPct < 0.6);
+    QVERIFY(r.cmp.toeOff.medianAbsS() < 0.035);
+    QVERIFY(r.cmp.footStrike.medianAbsS() < 0.080);
+    // Lengths after 20 strides: measured 4.9 and 1.4 cm on this seed (the 1 cm target is
+    // not met, docs/accuracy.md).
+    qInfo("lengths: thigh %.3f shank %.3f m off", r.cmp.thighErrorM, r.cmp.shankErrorM);
+    QVERIFY(std::abs(r.cmp.thighErrorM) < 0.06 && std::abs(r.cmp.shankErrorM) < 0.06);
+  }
+
+  // The paper's hard case: walking back along the corridor (theta + pi) and turning 180 deg.
+  void corridor_keepsHeadingAndDistanceAcrossTurns() {
+    const Run r = runScenario(sim::scenario("normal-corridor"), 3);
+    logFigures("normal-corridor", r.cmp);
+    // Measured: 74 of 82 (the strides missed are inside the 180 deg turns, docs/accuracy.md).
+    QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides * 85 / 100);
+    QVERIFY(r.cmp.estimateStrides <= r.cmp.matchedStrides + 1);
+    QVERIFY(worst(r.cmp.headingErrorDeg) < 6.0);
+    QVERIFY(std::abs(r.cmp.distanceErrorPct) < 6.0);
+    QVERIFY(r.estimate.turns.size() >= 4);
+  }
+
+  // Nothing in the method may depend on how the sensors sit on the legs: random orientations give
+  // the same accuracy as the lateral mounting, within the seed-to-seed scatter.
+  void randomMounting_givesTheSameAccuracy() {
+    const Run lateral = runScenario(sim::scenario("normal-straight"), 11);
+    const Run random = runScenario(sim::scenario("random-mounting"), 11);
+    logFigures("lateral", lateral.cmp);
+    logFigures("random", random.cmp);
+    QCOMPARE(random.cmp.matchedStrides, random.cmp.truthStrides);
+    QVERIFY(worst(random.cmp.sagittalRmsDeg) < worst(lateral.cmp.sagittalRmsDeg) + 1.5);
+    QVERIFY(std::max(random.cmp.kneeRmsDeg[0], random.cmp.kneeRmsDeg[1]) <
+            std::max(lateral.cmp.kneeRmsDeg[0], lateral.cmp.kneeRmsDeg[1]) + 1.5);
+    QVERIFY(eval::mean(random.cmp.strideLengthErrorPct) < eval::mean(lateral.cmp.strideLengthErrorPct) + 3.0);
+  }
+
+  // Starting with the left foot mirrors the right start: same strides found, same accuracy.
+  void leftFirst_likeRightFirst() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.protocol.firstFoot = Side::Left;
+    const Run r = runScenario(sc, 7);
+    logFigures("left first", r.cmp);
+    QCOMPARE(r.cmp.matchedStrides, r.cmp.truthStrides);
+    QVERIFY(eval::mean(r.cmp.strideLengthErrorPct) < 8.0);
+    QVERIFY(r.cmp.footStrike.medianAbsS() < 0.080);
+  }
+
+  // 50 Hz and 1000 Hz (the range): every stride found, cycle and stride length as at 100 Hz.
+  void rates50And1000Hz_work() {
+    for (double rateHz : {50.0, 1000.0}) {
+      sim::Scenario sc = sim::scenario("normal-straight");
+      sc.protocol.segments = {sim::WalkSegment::straight(10)};
+      sc.timing.rateHz = rateHz;
+      const Run r = runScenario(sc, 5);
+      logFigures(rateHz < 100 ? "50 Hz" : "1000 Hz", r.cmp);
+      QCOMPARE(r.estimate.rateHz, rateHz);
+      QCOMPARE(r.estimate.poses.size(), r.sim.recording.frames.size());
+      QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides - 1);
+      QVERIFY(r.cmp.meanCycleErrorPct < 1.0);
+      QVERIFY(eval::mean(r.cmp.strideLengthErrorPct) < 8.0);
+    }
+  }
+
+  // Hemiplegic gait: the target is >= 98 % of strides and no false ones; measured 54 of
+  // 63 (the affected leg's strides in the turns are missed), so the guard sits just below that.
+  void hemiplegic_findsMostStrides_noFalseStrides() {
+    const Run r = runScenario(sim::scenario("hemiplegic-corridor"), 2);
+    logFigures("hemiplegic", r.cmp);
+    QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides * 80 / 100);
+    QCOMPARE(r.cmp.estimateStrides, r.cmp.matchedStrides);
+    // Each foot strike where the foot lands, not at a later trough of the loading response.
+    QVERIFY(r.cmp.footStrike.medianAbsS() < 0.030);
+  }
+
+  // The live analyser runs the same stages: its events are the offline ones, to within half a
+  // sample (it filters its history forwards and backwards as offline does).
+  void streaming_findsTheOfflineEvents() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.protocol.segments = {sim::WalkSegment::straight(12)};
+    const sim::Simulation s = sim::simulate(sc, 9);
+    const AnalysisResult offline = analyze(s.recording);
+    StreamingAnalyzer live(s.recording.rateHz);
+    std::vector<GaitEvent> events;
+    std::size_t poses = 0;
+    bool tracked = false;
+    for (const Frame& f : s.recording.frames) {
+      StreamingAnalyzer::Update u = live.push(f);
+      events.insert(events.end(), u.events.begin(), u.events.end());
+      poses += u.poses.size();
+      tracked = tracked || u.state == StreamingAnalyzer::State::Tracking;
+    }
+    const StreamingAnalyzer::Update last = live.finish();
+    events.insert(events.end(), last.events.begin(), last.events.end());
+    poses += last.poses.size();
+    QVERIFY(tracked);
+    QVERIFY(poses > s.recording.frames.size() / 2);
+    int matched = 0;
+    for (const GaitEvent& e : offline.events) {
+      const bool found = std::any_of(events.begin(), events.end(), [&](const GaitEvent& l) {
+        return l.side == e.side && l.type == e.type && std::abs(l.timeS - e.timeS) < 0.005;
+      });
+      if (found) ++matched;
+    }
+    qInfo("live matched %d of %zu offline events (live found %zu)", matched, offline.events.size(), events.size());
+    QVERIFY(matched >= static_cast<int>(offline.events.size()) * 95 / 100);
+    QVERIFY(events.size() <= offline.events.size() + 2);
+  }
+
+  // Bad and awkward recordings: a clear warning, never a crash and never invented strides.
+  void empty_or_outOfRangeRate_isAnAnalysisError() {
+    Recording empty;
+    QVERIFY_THROWS_EXCEPTION(AnalysisError, analyze(empty));
+    Recording slow = sim::simulate(sim::scenario("normal-very-slow"), 1).recording;
+    slow.rateHz = 5.0;
+    QVERIFY_THROWS_EXCEPTION(AnalysisError, analyze(slow));
+  }
+
+  void noWalking_givesNoStrides_andSaysSo() {
+    // The simulator always walks: keep only its standing start.
+    sim::Scenario sc = sim::scenario("normal-very-slow");
+    sc.protocol.standingS = 15.0;
+    sim::Simulation s = sim::simulate(sc, 1);
+    const auto standingFrames = static_cast<std::size_t>(14.0 * s.recording.rateHz);
+    QVERIFY(s.recording.frames.size() > standingFrames);
+    s.recording.frames.resize(standingFrames);
+    const AnalysisResult r = analyze(s.recording);
+    for (const std::string& w : r.warnings) qInfo("warning: %s", w.c_str());
+    QVERIFY(r.strides.empty());
+    QVERIFY(!r.warnings.empty());
+    QCOMPARE(r.poses.size(), s.recording.frames.size());
+  }
+
+  void shortStanding_isWarned_andTheWalkStillAnalysed() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.protocol.standingS = 1.0;
+    const Run r = runScenario(sc, 4);
+    for (const std::string& w : r.estimate.warnings) qInfo("warning: %s", w.c_str());
+    QVERIFY(anyWarningContains(r.estimate, "stand"));
+    QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides * 8 / 10);
+  }
+
+  void deadSensor_isNamed_andItsLegsStridesFlagged() {
+    sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 6);
+    for (Frame& f : s.recording.frames) {
+      f.imu[static_cast<std::size_t>(Segment::LeftShank)].accSensorMs2.setZero();
+      f.imu[static_cast<std::size_t>(Segment::LeftShank)].gyrSensorRadS.setZero();
+    }
+    const AnalysisResult r = analyze(s.recording);
+    for (const std::string& w : r.warnings) qInfo("warning: %s", w.c_str());
+    QVERIFY(anyWarningContains(r, "left shank"));
+    QVERIFY(!anyWarningContains(r, "no standing"));
+    // The other leg is analysed as usual; the dead sensor's leg gives nothing it cannot measure.
+    const auto truthRight = std::count_if(s.truth.strides.begin(), s.truth.strides.end(),
+                                          [](const Stride& st) { return st.side == Side::Right; });
+    const auto right = std::count_if(r.strides.begin(), r.strides.end(), [](const Stride& st) {
+      return st.side == Side::Right && (st.quality & kQualitySensorFault) == 0;
+    });
+    QVERIFY(right >= truthRight * 8 / 10);
+    for (const Stride& st : r.strides) {
+      if (st.side == Side::Left) QVERIFY((st.quality & kQualitySensorFault) != 0);
+    }
+  }
+
+  void saturation_isWarned_andFlagsTheStridesItTouches() {
+    const Run r = runScenario(sim::scenario("saturation"), 1);
+    for (const std::string& w : r.estimate.warnings) qInfo("warning: %s", w.c_str());
+    QVERIFY(anyWarningContains(r.estimate, "satur"));
+    const auto flagged = std::count_if(r.estimate.strides.begin(), r.estimate.strides.end(),
+                                       [](const Stride& st) { return (st.quality & kQualitySensorFault) != 0; });
+    QVERIFY(flagged > 0);
+  }
+
+  // Dropped samples are left out: no pose is made up for them, the strides across them are
+  // flagged, and the rest of the walk is analysed as usual.
+  void gaps_areReportedAndFlagged_notFilled() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.timing.dropProbability = 0.004;
+    const Run r = runScenario(sc, 8);
+    const std::vector<Gap> gaps = r.sim.recording.gaps();
+    QVERIFY(gaps.size() >= 3);
+    QCOMPARE(r.estimate.poses.size(), r.sim.recording.frames.size());
+    QVERIFY(anyWarningContains(r.estimate, "gap"));
+    const auto flagged = std::count_if(r.estimate.strides.begin(), r.estimate.strides.end(),
+                                       [](const Stride& st) { return (st.quality & kQualityGap) != 0; });
+    QVERIFY(flagged > 0);
+    QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides * 9 / 10);
+  }
+
+  // Drift flags mark the strides whose integration stands out, not the level every stride of
+  // a kit needs: a clean simulated walk has (almost) none.
+  void driftFlag_marksOutliersOnly() {
+    const Run r = runScenario(sim::scenario("normal-straight"), 12);
+    const auto flagged = std::count_if(r.estimate.strides.begin(), r.estimate.strides.end(), [](const Stride& st) {
+      return (st.quality & kQualityIntegrationDrift) != 0;
+    });
+    QVERIFY(!r.estimate.strides.empty());
+    QVERIFY(flagged * 10 <= static_cast<long>(r.estimate.strides.size()));
+  }
+};
+
+QTEST_MAIN(TestPipeline)
+#include "test_pipeline.moc"
