@@ -9,3 +9,7 @@ if(GT_BUILD_GUI)
   add_executable(live_latency live_latency.cpp)
   target_link_libraries(live_latency PRIVATE gt_device gt_emulator gt_warnings)
 endif()
+
+# The core analysis: a six-minute walk, the orientation update per sample, an hour's peak memory.
+add_executable(gait_speed gait_speed.cpp)
+target_link_libraries(gait_speed PRIVATE gt_gait gt_sim benchmark::benchmark gt_warnings)
