@@ -51,9 +51,7 @@ void orientationUpdate(benchmark::State& state, gt::OrientationMethod method) {
 }
 
 void orientationOurs(benchmark::State& state) { orientationUpdate(state, gt::OrientationMethod::InertialTilt); }
-void orientationPaper(benchmark::State& state) {
-  orientationUpdate(state, gt::OrientationMethod::PaperComplementary);
-}
+void orientationPaper(benchmark::State& state) { orientationUpdate(state, gt::OrientationMethod::PaperComplementary); }
 
 long peakRssKb() {
   rusage u{};

@@ -257,9 +257,8 @@ private slots:
   // a kit needs: a clean simulated walk has (almost) none.
   void driftFlag_marksOutliersOnly() {
     const Run r = runScenario(sim::scenario("normal-straight"), 12);
-    const auto flagged = std::count_if(r.estimate.strides.begin(), r.estimate.strides.end(), [](const Stride& st) {
-      return (st.quality & kQualityIntegrationDrift) != 0;
-    });
+    const auto flagged = std::count_if(r.estimate.strides.begin(), r.estimate.strides.end(),
+                                       [](const Stride& st) { return (st.quality & kQualityIntegrationDrift) != 0; });
     QVERIFY(!r.estimate.strides.empty());
     QVERIFY(flagged * 10 <= static_cast<long>(r.estimate.strides.size()));
   }
