@@ -210,8 +210,8 @@ Row pooled(std::string metric, std::string paper, std::string target, double lim
 }
 
 std::vector<Row> tableRows(const std::vector<Run>& runs) {
-  std::vector<double> sag, fro, heading, knee, lengths, strideLen, dist, sixMin, cycleMean, swingMean, stanceMean,
-      cycle, swing, stance, width, perturbedDist, perturbedAngle, slipAngle;
+  std::vector<double> sag, fro, heading, headingWhole, knee, lengths, strideLen, dist, sixMin, cycleMean, swingMean,
+      stanceMean, cycle, swing, stance, width, perturbedDist, perturbedAngle, slipAngle;
   std::vector<double> toSigned, fsSigned;
   int toTruth = 0, toEst = 0, fsTruth = 0, fsEst = 0;
   int pathTruth = 0, pathMatched = 0, pathFalse = 0;
@@ -226,6 +226,7 @@ std::vector<Row> tableRows(const std::vector<Run>& runs) {
       append(sag, segmentsOf(c.sagittalRmsDeg));
       append(fro, segmentsOf(c.frontalRmsDeg));
       append(heading, segmentsOf(c.headingErrorDeg));
+      append(headingWhole, segmentsOf(c.headingWholeWalkDeg));
       append(knee, {c.kneeRmsDeg[0], c.kneeRmsDeg[1]});
       append(lengths, {c.thighErrorM, c.shankErrorM}, 100.0);
       append(strideLen, c.strideLengthErrorPct);
@@ -262,7 +263,10 @@ std::vector<Row> tableRows(const std::vector<Run>& runs) {
   std::vector<Row> rows;
   rows.push_back(pooled("segment angle RMS, sagittal (deg)", "about 3", "<= 2", 2.0, sag, "per segment and walk"));
   rows.push_back(pooled("segment angle RMS, frontal (deg)", "about 3", "<= 2", 2.0, fro, "per segment and walk"));
-  rows.push_back(pooled("heading alignment error (deg)", "about 1.5", "<= 1", 1.0, heading, "per segment and walk"));
+  rows.push_back(pooled("heading alignment error (deg)", "about 1.5", "<= 1", 1.0, heading,
+                        "per segment and walk, first straight walk"));
+  rows.push_back(pooled("heading error over the whole walk (deg)", "-", "report", kNaN, headingWhole,
+                        "alignment and drift, per segment and walk"));
   rows.push_back(pooled("knee flexion RMS (deg)", "1.17-1.32", "<= 1", 1.0, knee, "per knee and walk"));
   rows.push_back(
       pooled("thigh / shank length error after 20 strides (cm)", "about 1.5 after 40", "<= 1", 1.0, lengths));

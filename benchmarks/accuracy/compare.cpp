@@ -139,7 +139,16 @@ Comparison compare(const AnalysisResult& truth, const AnalysisResult& estimate) 
   if (estimate.poses.empty()) c.missing.push_back("poses");
   std::unordered_map<std::int64_t, const Pose*> byIndex;
   for (const Pose& p : estimate.poses) byIndex[p.index] = &p;
-  std::array<double, kSegmentCount> sagSq{}, froSq{}, cross{}, dot{};
+  std::array<double, kSegmentCount> sagSq{}, froSq{}, cross{}, dot{}, crossFirst{}, dotFirst{};
+  // The alignment is judged where the paper judges it, on the first straight walk: from the
+  // start of the first bout to the start of the first turn (or the bout's end).
+  double firstStraightEndS = truth.walkingBouts.empty() ? kNaN : truth.walkingBouts.front().endS;
+  for (const Turn& turn : truth.turns) {
+    if (std::isfinite(turn.timeS) && turn.timeS < firstStraightEndS) {
+      firstStraightEndS = turn.timeS - 0.5 * (std::isfinite(turn.durationS) ? turn.durationS : 0.0);
+      break;
+    }
+  }
   std::array<int, kSegmentCount> sagN{}, froN{};
   std::array<double, 2> kneeSq{};
   std::array<int, 2> kneeN{};
@@ -166,6 +175,10 @@ Comparison compare(const AnalysisResult& truth, const AnalysisResult& estimate) 
       if (ut.allFinite() && ue.allFinite()) {
         cross[s] += ut.x() * ue.y() - ut.y() * ue.x();
         dot[s] += ut.x() * ue.x() + ut.y() * ue.y();
+        if (t < firstStraightEndS) {
+          crossFirst[s] += ut.x() * ue.y() - ut.y() * ue.x();
+          dotFirst[s] += ut.x() * ue.x() + ut.y() * ue.y();
+        }
       }
     }
     for (std::size_t k = 0; k < 2; ++k) {
@@ -181,8 +194,10 @@ Comparison compare(const AnalysisResult& truth, const AnalysisResult& estimate) 
     if (sagN[s] > 0) c.sagittalRmsDeg[s] = std::sqrt(sagSq[s] / sagN[s]);
     if (froN[s] > 0) c.frontalRmsDeg[s] = std::sqrt(froSq[s] / froN[s]);
     if (c.posesCompared > 0 && (cross[s] != 0.0 || dot[s] != 0.0)) {
-      c.headingErrorDeg[s] = std::abs(std::atan2(cross[s], dot[s])) * kRadToDeg;
+      c.headingWholeWalkDeg[s] = std::abs(std::atan2(cross[s], dot[s])) * kRadToDeg;
     }
+    if (crossFirst[s] != 0.0 || dotFirst[s] != 0.0)
+      c.headingErrorDeg[s] = std::abs(std::atan2(crossFirst[s], dotFirst[s])) * kRadToDeg;
   }
   for (std::size_t k = 0; k < 2; ++k) {
     if (kneeN[k] > 0) c.kneeRmsDeg[k] = std::sqrt(kneeSq[k] / kneeN[k]);

@@ -34,8 +34,11 @@ struct Comparison {
   std::array<double, kSegmentCount> frontalRmsDeg{kNaN, kNaN, kNaN, kNaN};
   std::array<double, 2> kneeRmsDeg{kNaN, kNaN};
   // The yaw that best turns the true long axes' horizontal parts onto the estimated ones, per
-  // segment: a wrong reference heading theta conjugates the rotation from standing by R_z.
+  // segment: a wrong reference heading theta conjugates the rotation from standing by R_z. Over
+  // the first straight walk (the alignment, as the paper's Fig. 17 judges it) and over the whole
+  // walk (the alignment and the heading drift after it).
   std::array<double, kSegmentCount> headingErrorDeg{kNaN, kNaN, kNaN, kNaN};
+  std::array<double, kSegmentCount> headingWholeWalkDeg{kNaN, kNaN, kNaN, kNaN};
   int posesCompared = 0;
 
   // Limb lengths once the estimate has seen 20 strides (its convergence record), else as final.

@@ -15,7 +15,8 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kGravityMs2 = 9.80665; // standard gravity; the standing period measures the local value
 inline constexpr double kDegPerRad = 180.0 / kPi;
 
-inline double wrapAngleRad(double a) { return std::remainder(a, 2.0 * kPi); } // to [-pi, pi]
+// To [-pi, pi]. Most angles are already there; std::remainder is costly on the hot paths.
+inline double wrapAngleRad(double a) { return a >= -kPi && a <= kPi ? a : std::remainder(a, 2.0 * kPi); }
 
 // Rotation vector (axis times angle, rad) to quaternion, exact for any angle.
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad);

@@ -157,8 +157,16 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
     // Prior: the sensor half way up the shank, on its axis (the vertical of the standing pose).
     const Eigen::Vector3d upSensor = motion.sensorToGlobal(in.standingEndFrame).conjugate() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d prior = 0.5 * sp.populationShankM * upSensor;
-    leg.leverArm = sp.zeroVelocity == ZeroVelocityModel::LeverArm ? estimateLeverArm(motion, leg.stances, rate, prior)
-                                                                  : Eigen::Vector3d::Zero();
+    std::optional<Eigen::Vector3d>* known =
+        in.shankLeverArmsM ? &(*in.shankLeverArmsM)[static_cast<std::size_t>(index(side))] : nullptr;
+    if (sp.zeroVelocity != ZeroVelocityModel::LeverArm) {
+      leg.leverArm = Eigen::Vector3d::Zero();
+    } else if (known && known->has_value()) {
+      leg.leverArm = **known;
+    } else {
+      leg.leverArm = estimateLeverArm(motion, leg.stances, rate, prior);
+      if (known) *known = leg.leverArm;
+    }
     for (std::size_t j = 0; j + 1 < leg.stances.size(); ++j) {
       leg.legs.push_back(
           integrateBetweenStances(motion, leg.stances[j], leg.stances[j + 1], leg.leverArm, sp.zeroVelocity, rate));

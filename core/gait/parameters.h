@@ -10,6 +10,7 @@
 #include "core/gait/skeleton.h"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace gt {
@@ -32,6 +33,9 @@ struct GaitInput {
   const SensorFaults* faults = nullptr;
   const std::vector<Turn>* turns = nullptr;
   std::vector<StrideDirection>* strideDirections = nullptr; // filled when given
+  // Each shank sensor's lever arm (sensor frame, m), by Side: estimated and stored when empty,
+  // reused when set. It does not depend on the heading, so a second pass can take the first's.
+  std::array<std::optional<Eigen::Vector3d>, 2>* shankLeverArmsM = nullptr;
 };
 
 // Fills events, strides, limb lengths, hip width, poses, summaries, distance, speed, cadence

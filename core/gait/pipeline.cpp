@@ -321,6 +321,7 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
 
   // Stages 5-10 for a set of headings; run twice when the shanks' strides refine the headings.
   // With `directions`, only as far as each shank's strides (for the alignment's second pass).
+  std::array<std::optional<Eigen::Vector3d>, 2> leverArms; // found by the first pass, kept by the second
   auto stagesFrom = [&](const Tracked& tr, AnalysisResult& res, std::vector<StrideDirection>* directions) {
     res.turns = detectTurns(tr.heading.walkingRad, o.timeS, rate, params.alignment);
     SkeletonInput sk;
@@ -376,6 +377,7 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     gi.faults = &faults;
     gi.turns = &res.turns;
     gi.strideDirections = directions;
+    gi.shankLeverArmsM = &leverArms;
     buildGait(gi, params, res);
   };
 

@@ -87,6 +87,25 @@ private slots:
     }
     const eval::Comparison c = eval::compare(truth(), e);
     for (double h : c.headingErrorDeg) QVERIFY2(std::abs(h - 3.0) < 1e-3, qPrintable(QString::number(h)));
+    for (double h : c.headingWholeWalkDeg) QVERIFY(std::abs(h - 3.0) < 1e-3);
+  }
+
+  // A heading that goes wrong only after the first turn is drift, not alignment: the alignment
+  // figure (first straight walk) stays exact, the whole-walk figure shows it.
+  void headingOffAfterTheFirstTurn_countsAsDriftOnly() {
+    AnalysisResult e = truth();
+    QVERIFY(!truth().turns.empty());
+    const double firstTurnS = truth().turns.front().timeS - 0.5 * truth().turns.front().durationS;
+    const Eigen::Quaternionf turn(Eigen::AngleAxisf(5.0f * 0.01745329f, Eigen::Vector3f::UnitZ()));
+    for (Pose& p : e.poses) {
+      if (e.t0S + static_cast<double>(p.index) / e.rateHz < firstTurnS) continue;
+      for (auto& q : p.segmentFromStanding) q = turn * q * turn.conjugate();
+    }
+    const eval::Comparison c = eval::compare(truth(), e);
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      QVERIFY(c.headingErrorDeg[s] < 1e-3);
+      QVERIFY(c.headingWholeWalkDeg[s] > 1.0 && c.headingWholeWalkDeg[s] < 5.0);
+    }
   }
 
   void missingStridesAndShiftedStrides_countAgainstRecallAndPrecision() {
