@@ -23,6 +23,9 @@ enum class HeadingFusion : int {
 
 struct AlignmentParams {
   double pcaWindowS = 2.0; // Fig. 17(e): the error is flat beyond 2 s
+  // ... and at least this many gait cycles: at 0.2 m/s a cycle lasts over 2 s, and a window
+  // without a leg's swing cannot tell that leg's forward from backward. 0: pcaWindowS alone.
+  double pcaWindowCycles = 2.0;
   HeadingFusion fusion = HeadingFusion::RatioCircular;
   double maxYawChangeInWindowDeg = 20.0; // a window turning more than this is not straight walking
   double walkSettleS = 1.0;              // skip gait initiation before looking for the window

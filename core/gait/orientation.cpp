@@ -42,10 +42,16 @@ void OrientationFilter::reset(const Eigen::Vector3d& gravitySensorMs2, const Eig
   // The inertial-frame low-pass starts settled on gravity, as the standing period measured it.
   const double cutoffHz = std::sqrt(2.0) / (2.0 * kPi * std::max(p_.tiltTauS, 1e-3));
   const Eigen::Vector3d gravityRef = q_ * gravitySensorMs2;
-  for (int i = 0; i < 3; ++i) {
-    accInertialLp_[static_cast<std::size_t>(i)] = Biquad::butterworthLowPass(cutoffHz, rateHz_);
-    accInertialLp_[static_cast<std::size_t>(i)].settle(gravityRef[i]);
+  const double fastCutoffHz = std::sqrt(2.0) / (2.0 * kPi * std::max(p_.turnTiltTauS, 1e-3));
+  for (std::size_t i = 0; i < 3; ++i) {
+    accInertialLp_[i] = Biquad::butterworthLowPass(cutoffHz, rateHz_);
+    accInertialLp_[i].settle(gravityRef[static_cast<Eigen::Index>(i)]);
+    accInertialFastLp_[i] = Biquad::butterworthLowPass(fastCutoffHz, rateHz_);
+    accInertialFastLp_[i].settle(gravityRef[static_cast<Eigen::Index>(i)]);
   }
+  yawRateLpRadS_ = 0.0;
+  sinceTurnS_ = 1e9;
+  fastShare_ = 0.0;
   accSensorLp_ = gravitySensorMs2;
   restS_ = 0.0;
   atRest_ = false;
@@ -121,6 +127,24 @@ void OrientationFilter::updateInertialTilt(const Eigen::Vector3d& gyr, const Eig
   const Eigen::Vector3d accI = qGyr_ * acc;
   Eigen::Vector3d accILp;
   for (int i = 0; i < 3; ++i) accILp[i] = accInertialLp_[static_cast<std::size_t>(i)].step(accI[i]);
+  if (p_.turnRateRadS > 0.0) {
+    Eigen::Vector3d accIFast;
+    for (int i = 0; i < 3; ++i) accIFast[i] = accInertialFastLp_[static_cast<std::size_t>(i)].step(accI[i]);
+    // The heading's rate: the rate about the (near-vertical) z of the gyro frame, smoothed over
+    // a step so that a swinging leg's brief twists do not count as a turn.
+    yawRateLpRadS_ += std::min(1.0, dtS / 0.5) * ((qGyr_ * gyr).z() - yawRateLpRadS_);
+    sinceTurnS_ = std::abs(yawRateLpRadS_) > p_.turnRateRadS ? 0.0 : sinceTurnS_ + dtS;
+    if (sinceTurnS_ < p_.turnRecoveryS) {
+      fastShare_ = std::min(1.0, fastShare_ + dtS / 0.3); // eased in: the two differ a little
+    } else if (fastShare_ > 0.0) {
+      // Recovered: the slow low-pass restarts from where the blend stands, so nothing jumps.
+      const Eigen::Vector3d blended = (1.0 - fastShare_) * accILp + fastShare_ * accIFast;
+      for (int i = 0; i < 3; ++i) accInertialLp_[static_cast<std::size_t>(i)].settle(blended[i]);
+      accILp = blended;
+      fastShare_ = 0.0;
+    }
+    if (fastShare_ > 0.0) accILp = (1.0 - fastShare_) * accILp + fastShare_ * accIFast;
+  }
   const Eigen::Vector3d accE = qTilt_ * accILp;
   const double accNorm = accE.norm();
   if (accNorm > 1e-6) {

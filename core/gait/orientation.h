@@ -33,6 +33,14 @@ struct OrientationParams {
   // Ours: time constant of the inertial-frame accelerometer low-pass that the tilt follows.
   // Linear accelerations average out in an inertial frame over a few strides, gravity does not.
   double tiltTauS = 3.0;
+  // A fast turn breaks the low-pass's premise twice: the turn's own acceleration (the velocity
+  // reverses in a 180 deg turn) and an accelerometer offset, fixed in the sensor, swinging round
+  // with it in the inertial frame. Both leave a tilt transient that lasts a time constant. While
+  // the heading turns faster than turnRateRadS, and turnRecoveryS after, the tilt follows a
+  // faster low-pass (turnTiltTauS); the slow one restarts from it. turnRateRadS 0: off.
+  double turnRateRadS = 0.8;
+  double turnRecoveryS = 3.0;
+  double turnTiltTauS = 1.0;
   bool estimateBiasInMotion = true;
   double biasTauS = 100.0;         // how slowly the in-motion bias estimate may move
   double maxBiasChangeRadS = 0.05; // clamp on the change from the standing estimate
@@ -86,6 +94,10 @@ private:
   Eigen::Quaterniond qGyr_ = Eigen::Quaterniond::Identity();
   Eigen::Quaterniond qTilt_ = Eigen::Quaterniond::Identity();
   std::array<Biquad, 3> accInertialLp_{};
+  std::array<Biquad, 3> accInertialFastLp_{}; // the turn's low-pass
+  double yawRateLpRadS_ = 0.0;                // the heading's rate of change, smoothed
+  double sinceTurnS_ = 1e9;                   // time since the heading last turned fast
+  double fastShare_ = 0.0;                    // weight of the fast low-pass in the tilt
   // Rest detection.
   Eigen::Vector3d accSensorLp_ = Eigen::Vector3d::Zero();
   double restS_ = 0.0;

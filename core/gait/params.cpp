@@ -12,6 +12,7 @@ PipelineParams PipelineParams::paper() {
   p.orientation.method = OrientationMethod::PaperComplementary;
   p.orientation.estimateBiasInMotion = false;
   p.alignment.fusion = HeadingFusion::PaperVariance;
+  p.alignment.pcaWindowCycles = 0.0;
   p.alignment.trackHeadingPerStride = false;
   p.alignment.correctSensorHeadingDrift = false;
   p.alignment.hingeRefinesThighs = false;
@@ -50,6 +51,7 @@ std::vector<std::pair<std::string, std::string>> describeParams(const PipelinePa
   d.emplace_back("orientation.tilt_tau_s", num(p.orientation.tiltTauS));
   d.emplace_back("orientation.estimate_bias_in_motion", p.orientation.estimateBiasInMotion ? "true" : "false");
   d.emplace_back("alignment.pca_window_s", num(p.alignment.pcaWindowS));
+  d.emplace_back("alignment.pca_window_cycles", num(p.alignment.pcaWindowCycles));
   d.emplace_back("alignment.fusion",
                  p.alignment.fusion == HeadingFusion::PaperVariance ? "paper_variance" : "ratio_circular");
   d.emplace_back("alignment.track_heading_per_stride", p.alignment.trackHeadingPerStride ? "true" : "false");

@@ -99,6 +99,10 @@ Tracked track(const Oriented& o, const std::vector<Frame>& frames,
   return t;
 }
 
+// A mean backward lean beyond this is taken as a reversed lateral axis (walking thighs lean
+// forward by 5-12 deg on average; within the margin the rate's skew decides).
+constexpr double kThighLeanMarginRad = 1.0 / kDegPerRad;
+
 // Sets each thigh's heading so that its knee is a hinge with its (already aligned) shank.
 void refineThighsByHinge(const Oriented& o, const std::vector<bool>& walking, double rate,
                          std::array<double, kSegmentCount>& angle) {
@@ -140,7 +144,25 @@ std::array<double, kSegmentCount> alignSensors(const Oriented& o, const std::vec
     const HeadingEstimate h = estimateHeading(acc, gyr, params);
     angle[s] = h.valid ? h.lateralAngleRad : 0.0;
   }
-  if (params.hingeRefinesThighs) refineThighsByHinge(o, walking, rate, angle);
+  if (params.hingeRefinesThighs) {
+    // A slow thigh's swing can be too weak for the rate's skew to tell forward from backward.
+    // Its inclination can: in walking the thigh leans forward of its standing pose on average
+    // (hip flexion reaches about 25-30 deg, extension about 10-15, Winter), so a thigh that
+    // seems to lean backward on average is reversed.
+    for (Side side : kBothSides) {
+      const auto t = static_cast<std::size_t>(index(thighOf(side)));
+      const Eigen::Quaterniond toGlobal = quatAboutZ(-angle[t]);
+      const Eigen::Quaterniond standInv = refAt(o, t, o.standEnd).conjugate();
+      double sumPitch = 0.0;
+      for (std::size_t k = window.begin; k < window.end; ++k) {
+        const Eigen::Vector3d u = toGlobal * (refAt(o, t, k) * standInv * Eigen::Vector3d(0, 0, -1));
+        sumPitch += std::atan2(u.y(), -u.z());
+      }
+      const double meanPitchRad = sumPitch / static_cast<double>(std::max<std::size_t>(1, window.end - window.begin));
+      if (meanPitchRad < -kThighLeanMarginRad) angle[t] = wrapAngleRad(angle[t] + kPi);
+    }
+    refineThighsByHinge(o, walking, rate, angle);
+  }
   return angle;
 }
 
@@ -278,7 +300,18 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     yawRate[s].resize(o.n);
     for (std::size_t k = 0; k < o.n; ++k) yawRate[s][k] = gyrRefAt(o, frames, s, k).z();
   }
-  std::optional<FrameRange> window = findStraightWindow(walking, yawRate, rate, params.alignment);
+  // The window spans whole gait cycles too; the cycle here comes from the shank's rate of
+  // turning, which needs no frame. Without such a window, the plain one.
+  std::optional<FrameRange> window;
+  if (params.alignment.pcaWindowCycles > 0.0) {
+    const double rateCycleS = estimateCycleS(leftRate, walking, rate, params.events);
+    if (std::isfinite(rateCycleS) && params.alignment.pcaWindowCycles * rateCycleS > params.alignment.pcaWindowS) {
+      AlignmentParams longer = params.alignment;
+      longer.pcaWindowS = params.alignment.pcaWindowCycles * rateCycleS;
+      window = findStraightWindow(walking, yawRate, rate, longer);
+    }
+  }
+  if (!window) window = findStraightWindow(walking, yawRate, rate, params.alignment);
   if (!window && !result.walkingBouts.empty()) {
     // No straight stretch long enough: take the first walking window anyway, and say so.
     const auto first = static_cast<std::size_t>(std::find(walking.begin(), walking.end(), true) - walking.begin());
@@ -382,7 +415,9 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   };
 
   const bool refine = params.alignment.strideRefinesShanks && window.has_value();
-  Tracked tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment, refine);
+  // The first pass needs the thighs only when their pitch times the toe offs.
+  const bool shanksOnly = refine && params.events.toeOff != ToeOffMethod::ThighPitchValley;
+  Tracked tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment, shanksOnly);
   report(progress, 0.55, "gait events");
   if (refine) {
     // Pass 1 gives each shank's strides; their directions are the walking direction, free of the

@@ -173,6 +173,20 @@ private slots:
     QVERIFY(events.size() <= offline.events.size() + 2);
   }
 
+  // Every stage's paper variant is selectable and runs: the paper's event rules (thigh-pitch
+  // toe off, shank-height foot strike) with our other stages, and the paper as written.
+  void paperVariants_run_andFindTheStrides() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 7);
+    PipelineParams events;
+    events.events.toeOff = ToeOffMethod::ThighPitchValley;
+    events.events.footStrike = FootStrikeMethod::ShankHeightValley;
+    for (const PipelineParams& p : {events, PipelineParams::paper()}) {
+      const AnalysisResult r = analyze(s.recording, p);
+      const eval::Comparison c = eval::compare(s.truth, r);
+      QVERIFY(c.matchedStrides >= c.truthStrides * 8 / 10);
+    }
+  }
+
   // Bad and awkward recordings: a clear warning, never a crash and never invented strides.
   void empty_or_outOfRangeRate_isAnAnalysisError() {
     Recording empty;
