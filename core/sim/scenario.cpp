@@ -39,13 +39,15 @@ SidePattern normalSide(double speedMS) {
   const double r = std::clamp(speedMS / 1.3, 0.15, 1.2);
   SidePattern s;
   s.stanceFraction = (64.2 - 3.5 * speedMS) / 100.0;
-  s.kneeFootStrikeDeg = 4.0;
+  s.kneeFootStrikeDeg = 8.0;
   s.kneeLoadingDeg = 17.0 * (0.6 + 0.4 * r);
   s.kneeMidstanceDeg = 5.0;
   s.kneeToeOffTargetDeg = 35.0 * (0.7 + 0.3 * r);
   s.kneePeakSwingDeg = 40.0 + 23.0 * std::sqrt(r);
   s.heelStrikePitchDeg = 20.0 * (0.4 + 0.6 * r);
   s.toeOffPitchDeg = 55.0 * (0.55 + 0.45 * r);
+  s.heelImpactDownMS = 0.2 * r;
+  s.heelImpactForwardMS = -0.15 * r;
   return s;
 }
 

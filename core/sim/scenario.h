@@ -35,7 +35,7 @@ std::string_view patternName(PatternKind k);
 struct SidePattern {
   double stanceFraction = 0.6;   // of the gait cycle
   double stepLengthFactor = 1.0; // this foot's step (ending at its foot strike) against the mean step
-  double kneeFootStrikeDeg = 4.0;
+  double kneeFootStrikeDeg = 8.0;
   double kneeLoadingDeg = 17.0;  // peak of the loading response (20 % of stance)
   double kneeMidstanceDeg = 5.0; // minimum in mid stance
   double kneeToeOffTargetDeg = 35.0;
@@ -49,6 +49,8 @@ struct SidePattern {
   double circumductionDeg = 0.0;    // extra abduction of the leg in mid swing
   double hipHikeDeg = 0.0;          // raises this side of the pelvis in its swing, against the normal drop
   double minClearanceM = 0.008;     // the swing foot is lifted when it would come closer to the ground
+  double heelImpactDownMS = 0.2;    // the heel's velocity as it touches the ground, stopped by the heel pad
+  double heelImpactForwardMS = -0.15;
 };
 
 struct GaitPattern {

@@ -31,13 +31,27 @@ constexpr double kBackCurveS = 0.1;      // time scale of the support height con
 constexpr double kReachSoftnessM = 2e-4; // a leg on the ground may overreach by at most this (a foot slip)
 constexpr double kLimitOnsetS = 0.1;     // a foot's reach limit fades in after its strike
 constexpr double kLimitFadeM = 0.005;    // scale of the fading: the limit lies this far above where it acts
-constexpr double kKneeGlideAt = 0.86;    // share of the swing at which the knee is most extended
+// Terminal swing: the knee is most extended at 80-92 % of the swing (Marzia's walks: 80-90 ms
+// before the strike) and flexes into the strike, no straighter than kSwingKneeFloorDeg.
+constexpr double kKneeGlideEarliest = 0.8, kKneeGlideLatest = 0.92;
+constexpr double kSwingKneeFloorDeg = 1.0;
 constexpr double kMaxLiftM = 0.12;
 constexpr double kMaxSwingKneeDeg = 100.0; // share of the swing by which the knee has nearly extended
 constexpr double kTrailSoftnessRad = 0.03; // the trailing foot's choice between planned and needed pitch
 constexpr double kToeRiseSoftnessRad =
     0.002; // a foot rising on its toe to keep the leg in reach // smoothing of "the heel cannot go below the ground"
 constexpr double kKneeFollowsPelvis = 0.3; // share of the pelvis's heading the knee takes against the foot's
+constexpr double kRollCurvatureFadeS = 0.05; // a planned roll's acceleration at the other foot's strike fades after it
+constexpr double kTrailFollowS = 0.05; // before the other foot's strike a trailing foot turns to follow its knee
+// The heel pad and the shoe stop the landing heel: the force builds up over kPadRiseS and the
+// velocity decays with kPadStopS, so the heel stops within about 20 ms, having compressed the pad
+// by its landing velocity times (kPadStopS + kPadRiseS).
+constexpr double kPadStopS = 0.006;
+constexpr double kPadRiseS = 0.0015;
+// The pelvis is stopped more gently than the heel, as if with kPelvisStopS: the landing knee
+// flexes to absorb the difference and gives it back over the loading response (kAbsorbS).
+constexpr double kPelvisStopS = 0.03;
+constexpr double kAbsorbS = 0.12;
 
 double wrapPi(double a) {
   while (a > kPi) a -= 2 * kPi;
@@ -52,6 +66,9 @@ Eigen::Matrix3d rotY(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::Un
 Eigen::Vector3d flat(const Eigen::Vector2d& v, double z = 0.0) { return {v.x(), v.y(), z}; }
 
 double sideSign(Side s) { return s == Side::Right ? 1.0 : -1.0; }
+
+// 0 before a, 1 after b, smoothly between; a step at b when the two coincide.
+double ramp(double t, double a, double b) { return b > a ? smoothStep((t - a) / (b - a)) : (t >= b ? 1.0 : 0.0); }
 
 // Trailing-edge toe roll: zero value, slope and curvature at heel off, slope 2 at toe off.
 double toeRoll(double x) { return x <= 0.0 ? 0.0 : x * x * x * (2.0 - x); }
@@ -235,6 +252,10 @@ void Walker::plan(const Scenario& sc, Rng& rng) {
       st.heel = path_.position(heelSigma) + lateral * right;
       st.yaw = footYaw(side, heading);
       st.pitchHs = sp.heelStrikePitchDeg * kDeg * (closing ? 0.6 : 1.0);
+      // The body comes to rest on both heel pads alike (the pads keep their compression while the
+      // feet stand), so a closing step lands as fast downward as the others; it swings forward less.
+      st.landingVelocity =
+          rotZ(st.yaw) * Eigen::Vector3d(0.0, (closing ? 0.5 : 1.0) * sp.heelImpactForwardMS, -sp.heelImpactDownMS);
       st.cycleS = cycleLocal;
       st.closing = closing;
       list.push_back(st);
@@ -324,12 +345,14 @@ void Walker::plan(const Scenario& sc, Rng& rng) {
 }
 
 void Walker::planWeights() {
-  // The support moves from the trailing to the leading foot over the last part of the leading
-  // foot's swing: a stance leg near full extension is far too sensitive to the pelvis height to
-  // be placed by inverse kinematics, so at the strike the landing leg alone sets the height. (The
-  // trailing foot's roll is planned to agree with it there, see planTrailingRolls.) A closing
-  // step shares the support with the standing foot while the body settles.
-  const double h = 1e-4;
+  // A stance leg near full extension is far too sensitive to the pelvis height to be placed by
+  // inverse kinematics, so from its strike on the landing leg alone sets the height. Where the
+  // trailing foot's roll can be planned to agree with it in height, rate and acceleration (see
+  // planTrailingRolls), the support passes at the strike itself; elsewhere it moves over the last
+  // part of the landing foot's swing. A closing step shares the support with the standing foot
+  // while the body settles.
+  // A small step: the heel pad's force builds up within milliseconds of the strike.
+  const double h = 1e-6;
   for (Side s : kBothSides) {
     auto& list = stances_[static_cast<std::size_t>(index(s))];
     for (std::size_t k = 0; k < list.size(); ++k) {
@@ -337,8 +360,12 @@ void Walker::planWeights() {
       if (!std::isfinite(st.fs)) continue;
       st.pre = std::min(kPreS, 0.5 * (st.fs - list[k - 1].to));
       st.upEnd = st.closing ? st.fs + kSettleS : st.fs;
+      // Taken from the right: the stance starts moving at the strike.
+      const double h1 = supportHeight(st, st.fs + h, pelvisGeometry(st.fs + h));
+      const double h2 = supportHeight(st, st.fs + 2 * h, pelvisGeometry(st.fs + 2 * h));
       st.heightAtStrikeM = supportHeight(st, st.fs, pelvisGeometry(st.fs));
-      st.heightSlopeMS = (supportHeight(st, st.fs + h, pelvisGeometry(st.fs + h)) - st.heightAtStrikeM) / h;
+      st.heightSlopeMS = (-3.0 * st.heightAtStrikeM + 4.0 * h1 - h2) / (2 * h);
+      st.heightCurvatureMS2 = (st.heightAtStrikeM - 2.0 * h1 + h2) / (h * h);
     }
   }
   for (Side s : kBothSides) {
@@ -372,45 +399,105 @@ void Walker::planWeights() {
 }
 
 void Walker::planTrailingRolls() {
-  // At the other foot's strike the pelvis stands where the landing leg reaches, and rises as
-  // fast as the landing leg lets it. The trailing foot's planned roll is shaped to agree: its
-  // heel is up just so far that its knee has its target flexion, and rising just so fast that
-  // the height it supports rises at the landing leg's rate. The support then passes from one
-  // leg to the other without a jolt and without either knee being pulled.
-  const double h = 1e-4;
+  // At the other foot's strike the pelvis stands where the landing leg reaches, and moves as the
+  // landing leg lets it. The trailing foot's planned roll is shaped to agree: its heel is up just
+  // so far that its knee has its target flexion, and rising at just the rate and acceleration that
+  // make the height it supports meet the landing leg's in rate and acceleration. The support then
+  // passes from one leg to the other at the strike without a jolt and without either knee being
+  // pulled.
+  const double h = 1e-5;
   for (Side s : kBothSides) {
-    const auto& other = stances_[static_cast<std::size_t>(index(otherSide(s)))];
+    auto& other = stances_[static_cast<std::size_t>(index(otherSide(s)))];
     for (Stance& st : stances_[static_cast<std::size_t>(index(s))]) {
       if (!std::isfinite(st.to) || st.initiation) continue;
-      const Stance* landing = nullptr;
-      for (const Stance& o : other) {
+      Stance* landing = nullptr;
+      for (Stance& o : other) {
         if (std::isfinite(o.fs) && o.fs < st.to && o.fs > st.fs) landing = &o;
       }
       if (landing == nullptr) continue;
       const PelvisGeometry g = pelvisGeometry(landing->fs);
       const Eigen::Vector3d hip =
           flat(g.xy, landing->heightAtStrikeM) + g.hipOffset[static_cast<std::size_t>(index(s))];
-      const double needed = toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)));
+      const double needed = toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)),
+                                                padOffset(st, landing->fs));
       if (!std::isfinite(needed) || needed > -kDeg) {
         st.ho = std::max(st.ho, landing->fs); // the heel stays down until the other foot lands
         continue;
       }
-      st.ho = std::min(st.ho, landing->fs - 0.3 * std::min(landing->fs - st.fs, st.nominalStanceS));
+      const double earliestHeelOff =
+          std::min(st.ho, landing->fs - 0.3 * std::min(landing->fs - st.fs, st.nominalStanceS));
       st.shapedRoll = true;
       st.rollToS = landing->fs;
-      st.rollPitch = needed;
-      // sigma: the roll's slope at the strike in units of its mean slope since heel off. The
-      // supported height's rate is nearly linear in it; the quartic stays monotone for 0..4.
-      const auto heightRate = [&](double sigma) {
-        st.rollA = 4.0 - sigma;
-        st.rollB = sigma - 3.0;
-        st.rollRate = sigma * st.rollPitch / (st.rollToS - st.ho);
-        const double t0 = landing->fs - h, t1 = landing->fs + h;
-        return (supportHeight(st, t1, pelvisGeometry(t1)) - supportHeight(st, t0, pelvisGeometry(t0))) / (2 * h);
+      double span = 0.0;
+      // sigma, kappa: the roll's slope and curvature at the strike in units of its mean slope since
+      // heel off. The supported height's rate and acceleration there are nearly linear in them.
+      const auto shape = [&](double sigma, double kappa) {
+        st.rollC = 0.5 * (kappa - 6.0 * sigma + 12.0);
+        st.rollB = sigma - 3.0 - 2.0 * st.rollC;
+        st.rollA = 1.0 - st.rollB - st.rollC;
+        st.rollRate = sigma * st.rollPitch / span;
+        st.rollAcc = kappa * st.rollPitch / (span * span);
       };
-      const double r1 = heightRate(1.0), r3 = heightRate(3.0);
+      // The height's rate and acceleration just before the strike, from the left.
+      const auto height = [&](double sigma, double kappa) {
+        shape(sigma, kappa);
+        const double t0 = landing->fs;
+        const double h0 = supportHeight(st, t0, pelvisGeometry(t0));
+        const double h1 = supportHeight(st, t0 - h, pelvisGeometry(t0 - h));
+        const double h2 = supportHeight(st, t0 - 2 * h, pelvisGeometry(t0 - 2 * h));
+        return Eigen::Vector2d((3.0 * h0 - 4.0 * h1 + h2) / (2 * h), (h0 - 2.0 * h1 + h2) / (h * h));
+      };
+      const Eigen::Vector2d target(landing->heightSlopeMS, landing->heightCurvatureMS2);
+      const auto heelOffAt = [&](double ho) {
+        st.ho = ho;
+        span = st.rollToS - st.ho;
+        // The pad springs back from heel off on, so the pitch depends on it.
+        st.rollPitch = toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)),
+                                           padOffset(st, landing->fs));
+      };
+      const auto handOver = [&] {
+        landing->pre = 0.0;
+        st.downStart = st.downEnd = landing->fs;
+        st.trailStart = landing->fs - kTrailFollowS;
+        st.trailEnd = landing->fs;
+      };
+      // The roll must rise monotonically from heel off, y^2 (3a + 4b y + 5c y^2) >= 0 on [0, 1];
+      // a later heel off asks less of its start.
+      bool matched = false;
+      for (double share : {1.0, 0.85, 0.7, 0.55}) {
+        heelOffAt(landing->fs - share * (landing->fs - earliestHeelOff));
+        Eigen::Vector2d z(2.0, 0.0); // a cubic and quartic roll, as a start
+        for (int it = 0; it < 6; ++it) {
+          const Eigen::Vector2d f = height(z.x(), z.y()) - target;
+          Eigen::Matrix2d jac;
+          jac.col(0) = (height(z.x() + 0.1, z.y()) - target - f) / 0.1;
+          jac.col(1) = (height(z.x(), z.y() + 1.0) - target - f) / 1.0;
+          if (std::abs(jac.determinant()) < 1e-12) break;
+          z -= jac.inverse() * f;
+        }
+        const Eigen::Vector2d miss = height(z.x(), z.y()) - target;
+        const auto rising = [&](double y) { return 3.0 * st.rollA + 4.0 * st.rollB * y + 5.0 * st.rollC * y * y; };
+        bool monotone = rising(0.0) >= 0.0 && rising(1.0) >= 0.0;
+        const double vertex = st.rollC != 0.0 ? -0.4 * st.rollB / st.rollC : -1.0;
+        if (vertex > 0.0 && vertex < 1.0) monotone = monotone && rising(vertex) >= 0.0;
+        if (monotone && std::abs(miss.x()) < 1e-4 && std::abs(miss.y()) < 1e-2) {
+          matched = true;
+          break;
+        }
+      }
+      if (matched) {
+        handOver();
+        continue;
+      }
+      heelOffAt(earliestHeelOff);
+      // Otherwise the rate alone is matched by a cubic and quartic roll (rollC = 0, monotone for
+      // sigma in 0..4): the support still passes at the strike, the pelvis's acceleration
+      // jumping with the impact, or, where no such roll meets the rate, with a blend.
+      const auto rate = [&](double sigma) { return height(sigma, 6.0 * sigma - 12.0).x(); };
+      const double r1 = rate(1.0), r3 = rate(3.0);
       const double sigma = std::abs(r3 - r1) > 1e-9 ? 1.0 + 2.0 * (landing->heightSlopeMS - r1) / (r3 - r1) : 2.0;
-      heightRate(std::clamp(sigma, 0.2, 4.0));
+      const double used = std::clamp(sigma, 0.2, 4.0);
+      if (std::abs(rate(used) - landing->heightSlopeMS) < 1e-3) handOver();
     }
   }
 }
@@ -459,10 +546,16 @@ void Walker::planSwings() {
       sw.circumduction = sp.circumductionDeg * kDeg;
       sw.kneePeakAt = std::clamp(sp.kneePeakSwingPhase, 0.15, 0.7);
       sw.kneePeakRad = sp.kneePeakSwingDeg * kDeg;
-      // Terminal swing: the knee is most extended shortly before the strike and flexes into it,
-      // just far below its strike value that it reaches the strike's flexion rate smoothly.
-      const double rise = (1.0 - kKneeGlideAt) * (sw.fs - sw.to);
-      sw.kneeGlideRad = std::max(sw.q1.z() - 0.4 * rise * std::max(sw.dq1.z(), 0.0), 0.5 * sw.q1.z());
+      // Terminal swing: the hamstrings brake the extending knee, which passes its most extended
+      // point shortly before the strike and flexes into it at a steady acceleration, reaching the
+      // strike's flexion rate; as early as its floor allows.
+      const double floor = std::min(kSwingKneeFloorDeg * kDeg, sw.q1.z());
+      const double strikeRate = std::max(sw.dq1.z(), 1e-6);
+      const double room = 2.0 * (sw.q1.z() - floor) / ((sw.fs - sw.to) * strikeRate);
+      sw.kneeGlideAt = std::clamp(1.0 - room, kKneeGlideEarliest, kKneeGlideLatest);
+      const double terminalS = (1.0 - sw.kneeGlideAt) * (sw.fs - sw.to);
+      sw.kneeGlideRad = sw.q1.z() - 0.5 * strikeRate * terminalS;
+      sw.kneeGlideAccRadS2 = strikeRate / terminalS;
       // The swing's peak knee flexion reaches the pattern's figure, and the foot keeps a
       // clearance above the ground that grows toward mid swing; lifting the foot bends the knee,
       // so both are settled together.
@@ -550,7 +643,7 @@ double Walker::kneeTargetRad(const Stance& st, double t) const {
     const SidePattern& sp = gait_.side[i];
     if (x < 0.2) {
       const double y = std::max(0.0, 1.0 - x / 0.2);
-      const double shape = 0.4 * (1.0 - y * y * y) + 0.6 * smoothStep(1.0 - y); // already flexing at the strike
+      const double shape = 0.85 * (1.0 - y * y * y) + 0.15 * smoothStep(1.0 - y); // already flexing fast at the strike
       early = (sp.kneeFootStrikeDeg + (sp.kneeLoadingDeg - sp.kneeFootStrikeDeg) * shape) * kDeg - mid;
     } else {
       early = kneeEarly_[i](x) - mid;
@@ -569,33 +662,41 @@ double Walker::kneeTargetRad(const Stance& st, double t) const {
 
 double Walker::trailingShare(const Stance& st, double t) const {
   if (!std::isfinite(st.trailEnd) || t <= st.trailStart) return 0.0;
-  return smoothStep((t - st.trailStart) / (st.trailEnd - st.trailStart));
+  return ramp(t, st.trailStart, st.trailEnd);
 }
 
 double Walker::supportShare(const Stance& st, double t) const {
-  if (!std::isfinite(st.downEnd) || t <= st.downStart) return 1.0;
-  return 1.0 - smoothStep((t - st.downStart) / (st.downEnd - st.downStart));
+  if (!std::isfinite(st.downEnd) || t < st.downStart) return 1.0;
+  return 1.0 - ramp(t, st.downStart, st.downEnd);
 }
 
 double Walker::stancePitch(const Stance& st, double t) const {
   if (std::isfinite(st.fs) && t < st.ff) {
-    // Heel rocker: the foot turns down about the heel fastest right after the strike.
+    // Heel rocker: the foot turns down about the heel, at the strike at its mean rate and without
+    // angular acceleration, fastest a third of the way to foot flat. So the ankle does not yet
+    // shoot forward at the strike and the shank goes on rotating backward as in terminal swing,
+    // slowing as the foot falls.
     const double x = std::max(0.0, (t - st.fs) / (st.ff - st.fs));
-    return st.pitchHs * (1.0 - x) * (1.0 - x) * (1.0 - x);
+    const double x3 = x * x * x;
+    return st.pitchHs * (1.0 - x3 * (10.0 - 15.0 * x + 6.0 * x * x) - x * (1.0 - 6.0 * x * x + 8.0 * x3 - 3.0 * x3 * x));
   }
   if (t <= st.ho) return 0.0;
   if (st.shapedRoll) {
-    if (t >= st.rollToS) return st.rollPitch + st.rollRate * (t - st.rollToS);
+    if (t >= st.rollToS) {
+      const double u = t - st.rollToS;
+      return st.rollPitch + st.rollRate * u + 0.5 * st.rollAcc * u * u * std::exp(-u / kRollCurvatureFadeS);
+    }
     const double y = (t - st.ho) / (st.rollToS - st.ho);
-    return st.rollPitch * y * y * y * (st.rollA + st.rollB * y);
+    return st.rollPitch * y * y * y * (st.rollA + y * (st.rollB + y * st.rollC));
   }
   return -st.pitchTo * toeRoll((t - st.ho) / (st.to - st.ho));
 }
 
-double Walker::toePitchForDistance(const Stance& st, const Eigen::Vector3d& hip, double d) const {
+double Walker::toePitchForDistance(const Stance& st, const Eigen::Vector3d& hip, double d,
+                                   const Eigen::Vector3d& pad) const {
   // The ankle turns about the toe on a circle: (hip - toe) . (ankle - toe) = K is P cos + Q sin.
   const Eigen::Matrix3d rz = rotZ(st.yaw);
-  const Eigen::Vector3d toe = flat(st.heel) + rz * Eigen::Vector3d(0, body_.heelBackM + body_.toeForwardM, 0);
+  const Eigen::Vector3d toe = flat(st.heel) + rz * Eigen::Vector3d(0, body_.heelBackM + body_.toeForwardM, 0) + pad;
   const Eigen::Vector3d w = rz.transpose() * (hip - toe);
   const double r2 = body_.toeForwardM * body_.toeForwardM + body_.ankleHeightM * body_.ankleHeightM;
   const double k = 0.5 * (w.squaredNorm() + r2 - d * d);
@@ -610,29 +711,31 @@ Walker::FootPose Walker::stanceFoot(const Stance& st, double t, const Eigen::Vec
   FootPose fp;
   fp.yaw = st.yaw;
   fp.pitch = stancePitch(st, t);
+  const Eigen::Vector3d pad = padOffset(st, t, hip == nullptr);
   if (hip != nullptr) {
     const double share = trailingShare(st, t);
     if (share > 0.0) {
       // A trailing foot rises further on its toe whenever its planned roll would let the knee
       // extend past its target flexion (the pelvis rises over the new stance leg); when the
-      // pelvis is lower, the planned roll stands and the knee bends more.
-      const double solved = toePitchForDistance(st, *hip, hipToAnkleM(kneeTargetRad(st, t)));
+      // pelvis is lower, the planned roll stands and the knee bends more. The smooth minimum is
+      // exact where the two agree, as they do up to a strike where the support passes.
+      const double solved = toePitchForDistance(st, *hip, hipToAnkleM(kneeTargetRad(st, t)), pad);
       if (std::isfinite(solved)) {
-        const double gap = std::abs(solved - fp.pitch);
+        const double half = 0.5 * (solved - fp.pitch);
         const double lower =
-            std::min(solved, fp.pitch) - kTrailSoftnessRad * std::log1p(std::exp(-gap / kTrailSoftnessRad));
+            0.5 * (solved + fp.pitch) - std::sqrt(half * half + kTrailSoftnessRad * kTrailSoftnessRad) + kTrailSoftnessRad;
         fp.pitch = (1.0 - share) * fp.pitch + share * lower;
       }
     }
     if (fp.pitch <= 0.0) {
       // A foot that is flat or on its toe rises further on the toe rather than let the leg
       // overreach (the knee cannot extend beyond straight).
-      const double cap = toePitchForDistance(st, *hip, hipToAnkleM(kKneeFloorDeg * kDeg * kneeReadiness(t)));
+      const double cap = toePitchForDistance(st, *hip, hipToAnkleM(kKneeFloorDeg * kDeg * kneeReadiness(t)), pad);
       if (fp.pitch > cap) fp.pitch = cap + kToeRiseSoftnessRad * std::tanh((fp.pitch - cap) / kToeRiseSoftnessRad);
     }
   }
   const Eigen::Matrix3d rz = rotZ(st.yaw);
-  const Eigen::Vector3d heel = flat(st.heel);
+  const Eigen::Vector3d heel = flat(st.heel) + pad;
   if (fp.pitch >= 0.0) {
     fp.ankle = heel + rz * rotX(fp.pitch) * Eigen::Vector3d(0, body_.heelBackM, body_.ankleHeightM);
   } else {
@@ -640,6 +743,24 @@ Walker::FootPose Walker::stanceFoot(const Stance& st, double t, const Eigen::Vec
     fp.ankle = toe + rz * rotX(fp.pitch) * Eigen::Vector3d(0, -body_.toeForwardM, body_.ankleHeightM);
   }
   return fp;
+}
+
+Eigen::Vector3d Walker::padOffset(const Stance& st, double t, bool asThePelvisSeesIt) const {
+  if (!std::isfinite(st.fs) || t <= st.fs) return Eigen::Vector3d::Zero();
+  // Displacement per unit of landing velocity (seconds) of a body stopped with time constant a
+  // by a force rising with b: its velocity decays as (a e^(-x/a) - b e^(-x/b)) / (a - b), from 1
+  // and without a jump in acceleration.
+  const double x = t - st.fs;
+  const auto stopped = [x](double a, double b) {
+    return (a * a * (1.0 - std::exp(-x / a)) - b * b * (1.0 - std::exp(-x / b))) / (a - b);
+  };
+  double c = stopped(kPadStopS, kPadRiseS);
+  // The difference starts without value, rate or acceleration, so it leaves the pelvis's
+  // handover at the strike as it is.
+  if (asThePelvisSeesIt) c += (stopped(kPelvisStopS, kPadRiseS) - c) * (1.0 - smoothStep(x / kAbsorbS));
+  // The pad springs back as the heel rises and the foot unloads.
+  if (std::isfinite(st.to)) c *= 1.0 - ramp(t, st.ho, st.to);
+  return c * st.landingVelocity;
 }
 
 Eigen::Vector3d Walker::legAngles(Side side, const Eigen::Vector3d& hip, const Eigen::Vector3d& ankle,
@@ -693,18 +814,25 @@ Walker::FootPose Walker::swingFoot(const Swing& sw, double t, const Eigen::Vecto
 }
 
 double Walker::swingKnee(const Swing& sw, double x) const {
-  // Quintic Hermite pieces through toe off, the peak and the most extended point (both flat and
-  // without curvature, so the knee's angular acceleration is continuous) and the strike.
+  // Quintic Hermite pieces (value, rate and acceleration at both ends, in units of the piece)
+  // through toe off, the flat peak, the most extended point and the strike; the knee's angular
+  // acceleration is continuous in between.
   const double T = sw.fs - sw.to;
-  const double xp = sw.kneePeakAt, xg = kKneeGlideAt;
-  const auto piece = [](double u, double y0, double d0, double y1, double d1) {
+  const double xp = sw.kneePeakAt, xg = sw.kneeGlideAt;
+  const auto piece = [](double u, double y0, double d0, double c0, double y1, double d1, double c1) {
     const double u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
     return (1 - 10 * u3 + 15 * u4 - 6 * u5) * y0 + (u - 6 * u3 + 8 * u4 - 3 * u5) * d0 +
-           (10 * u3 - 15 * u4 + 6 * u5) * y1 + (-4 * u3 + 7 * u4 - 3 * u5) * d1;
+           (0.5 * u2 - 1.5 * u3 + 1.5 * u4 - 0.5 * u5) * c0 + (10 * u3 - 15 * u4 + 6 * u5) * y1 +
+           (-4 * u3 + 7 * u4 - 3 * u5) * d1 + (0.5 * u3 - u4 + 0.5 * u5) * c1;
   };
-  if (x <= xp) return piece(x / xp, sw.q0.z(), xp * T * sw.dq0.z(), sw.kneePeakRad, 0.0);
-  if (x <= xg) return piece((x - xp) / (xg - xp), sw.kneePeakRad, 0.0, sw.kneeGlideRad, 0.0);
-  return piece((x - xg) / (1.0 - xg), sw.kneeGlideRad, 0.0, sw.q1.z(), (1.0 - xg) * T * sw.dq1.z());
+  if (x <= xp) return piece(x / xp, sw.q0.z(), xp * T * sw.dq0.z(), 0.0, sw.kneePeakRad, 0.0, 0.0);
+  const double glideS = (xg - xp) * T, terminalS = (1.0 - xg) * T;
+  if (x <= xg) {
+    return piece((x - xp) / (xg - xp), sw.kneePeakRad, 0.0, 0.0, sw.kneeGlideRad, 0.0,
+                 sw.kneeGlideAccRadS2 * glideS * glideS);
+  }
+  const double c = sw.kneeGlideAccRadS2 * terminalS * terminalS;
+  return piece((x - xg) / (1.0 - xg), sw.kneeGlideRad, 0.0, c, sw.q1.z(), terminalS * sw.dq1.z(), c);
 }
 
 double Walker::swingAnkle(const Swing& sw, double x) const {
@@ -782,7 +910,7 @@ double Walker::pelvisHeight(double t, const PelvisGeometry& g) const {
     };
     // A foot carries weight by its ramps; its planned ankle and target knee then set the height.
     const auto support = [&](const Stance& st) {
-      const double up = std::isfinite(st.fs) ? smoothStep((t - (st.fs - st.pre)) / (st.upEnd - (st.fs - st.pre))) : 1.0;
+      const double up = std::isfinite(st.fs) ? ramp(t, st.fs - st.pre, st.upEnd) : 1.0;
       const double w = up * supportShare(st, t);
       if (w > 0.0) {
         weightSum += w;
@@ -801,8 +929,9 @@ double Walker::pelvisHeight(double t, const PelvisGeometry& g) const {
       const double active = onOff;
       if (active <= 1e-6) return;
       // On its heel the foot cannot help; once flat it can rise on its toe (stanceFoot).
-      const Eigen::Vector3d toe =
-          flat(st.heel) + rotZ(st.yaw) * Eigen::Vector3d(0, body_.heelBackM + body_.toeForwardM, 0);
+      const Eigen::Vector3d toe = flat(st.heel) +
+                                  rotZ(st.yaw) * Eigen::Vector3d(0, body_.heelBackM + body_.toeForwardM, 0) +
+                                  padOffset(st, t, true);
       const double toeShare = std::isfinite(st.ff) ? smoothStep((t - st.ff) / kLimitOnsetS) : 1.0;
       const double onHeel = toeShare < 1.0 ? height(stanceFoot(st, t).ankle, dmax) : 0.0;
       const double onToe = height(toe, dmax + toeLever);
@@ -867,8 +996,11 @@ BodyState Walker::state(double t) const {
     // The foot hangs from the ankle the leg reached: a leg out of reach shows as a sliding foot.
     const Eigen::Matrix3d rf = rotZ(fp.yaw) * rotX(fp.pitch);
     b.foot[si] = Eigen::Quaterniond(rf);
-    b.heelM[si] = leg.ankle + rf * Eigen::Vector3d(0, -body_.heelBackM, -body_.ankleHeightM);
-    b.toeM[si] = leg.ankle + rf * Eigen::Vector3d(0, body_.toeForwardM, -body_.ankleHeightM);
+    // The sole's points: where the bones would put them, less the pad's compression.
+    const Eigen::Vector3d pad =
+        loc >= 0 ? padOffset(stances_[si][static_cast<std::size_t>(loc)], t) : Eigen::Vector3d::Zero();
+    b.heelM[si] = leg.ankle + rf * Eigen::Vector3d(0, -body_.heelBackM, -body_.ankleHeightM) - pad;
+    b.toeM[si] = leg.ankle + rf * Eigen::Vector3d(0, body_.toeForwardM, -body_.ankleHeightM) - pad;
     const Eigen::Vector3d& knee = leg.knee;
     const Eigen::Vector3d& ankle = leg.ankle;
     const int hipJoint = s == Side::Left ? static_cast<int>(Joint::LeftHip) : static_cast<int>(Joint::RightHip);

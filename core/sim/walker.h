@@ -91,11 +91,14 @@ private:
     bool initiation = false; // to is the first toe off of a bout
     double moveS = 0.0;      // for an initiation: when the body starts to move
     // A trailing foot's planned roll reaches rollPitch at rollToS (the other foot's strike) with
-    // rate rollRate; before, rollPitch (a y^3 + b y^4) from heel off, after, straight on.
-    double rollToS = 0.0, rollPitch = 0.0, rollRate = 0.0, rollA = 0.0, rollB = 0.0;
+    // rate rollRate and acceleration rollAcc; before, rollPitch y^3 (a + b y + c y^2) from heel
+    // off, after, continued with the acceleration fading.
+    double rollToS = 0.0, rollPitch = 0.0, rollRate = 0.0, rollAcc = 0.0, rollA = 0.0, rollB = 0.0, rollC = 0.0;
     bool shapedRoll = false;
-    double heightAtStrikeM = 0.0; // pelvis height at which this leg lands with its target knee
-    double heightSlopeMS = 0.0;   // and its rate just after the strike
+    double heightAtStrikeM = 0.0;   // pelvis height at which this leg lands with its target knee
+    double heightSlopeMS = 0.0;     // and its rate and acceleration just after the strike
+    double heightCurvatureMS2 = 0.0;
+    Eigen::Vector3d landingVelocity = Eigen::Vector3d::Zero(); // of the heel as it touches: the pad stops it
   };
   struct Swing {
     Side side = Side::Left;
@@ -103,7 +106,7 @@ private:
     double to = 0.0, fs = 0.0;
     Eigen::Vector3d q0, dq0, q1, dq1;            // leg-line sagittal, frontal (outward) and knee angles, and rates
     double kneePeakRad = 0.0, kneePeakAt = 0.33; // knee: toe off, peak, glide, strike
-    double kneeGlideRad = 0.0;
+    double kneeGlideRad = 0.0, kneeGlideAt = 0.86, kneeGlideAccRadS2 = 0.0; // the most extended point
     double circumduction = 0.0;
     double ankle0 = 0.0, dankle0 = 0.0, ankle1 = 0.0, dankle1 = 0.0; // foot pitch against the shank's
     double ankleMid = 0.0;
@@ -152,11 +155,16 @@ private:
   double trailingShare(const Stance& st, double t) const; // 0: planned roll, 1: follows its knee target
   double supportShare(const Stance& st, double t) const;  // 1 while the foot carries weight, 0 once it only trails
   // The stance foot. Given the hip, a trailing foot raises its heel as far as its knee's target
-  // flexion needs ("solving the trailing leg"); without it the planned roll is used.
+  // flexion needs ("solving the trailing leg"); without it the planned roll is used and the foot
+  // is placed as the pelvis sees it (padOffset).
   FootPose stanceFoot(const Stance& st, double t, const Eigen::Vector3d* hip = nullptr) const;
+  // How far the foot's bones have moved against its sole: the heel pad and shoe compress as they
+  // stop the landing heel, and spring back as the foot leaves the ground. The pelvis is stopped
+  // more gently, as if the pad went on compressing; the landing knee absorbs the difference.
+  Eigen::Vector3d padOffset(const Stance& st, double t, bool asThePelvisSeesIt = false) const;
   // Pitch about the toe at which the ankle lies `d` from the hip (on the heel-up branch); +inf
   // when every pitch is nearer than d, the pitch of the nearest ankle when none is near enough.
-  double toePitchForDistance(const Stance& st, const Eigen::Vector3d& hip, double d) const;
+  double toePitchForDistance(const Stance& st, const Eigen::Vector3d& hip, double d, const Eigen::Vector3d& pad) const;
   FootPose swingFoot(const Swing& sw, double t, const Eigen::Vector3d& hip, const PelvisGeometry& g) const;
   Eigen::Vector3d legAngles(Side side, const Eigen::Vector3d& hip, const Eigen::Vector3d& ankle,
                             const PelvisGeometry& g) const;
