@@ -67,15 +67,24 @@ std::vector<bool> detectWalking(const std::vector<double>& leftShankRateNormRadS
 
 double estimateCycleS(const std::vector<double>& thighPitchRad, const std::vector<bool>& walking, double rateHz,
                       const EventParams& params) {
-  const std::size_t minLag = samplesOf(params.minCycleS, rateHz);
-  const std::size_t maxLag = samplesOf(params.maxCycleS, rateHz);
+  // The autocorrelation costs samples x lags: at 25 Hz the cycle still spans 15-75 samples and
+  // the parabola through the peak gives it to a fraction of a sample.
+  const auto factor = static_cast<std::size_t>(std::max(1.0, std::floor(rateHz / 25.0)));
+  const double rate = rateHz / static_cast<double>(factor);
+  const std::size_t minLag = samplesOf(params.minCycleS, rate);
+  const std::size_t maxLag = samplesOf(params.maxCycleS, rate);
   std::vector<double> sum(maxLag + 1, 0.0);
   double weight = 0.0;
   for (const auto& [b, e] : runsOf(walking)) {
-    const std::size_t len = std::min(e, thighPitchRad.size()) - b;
+    const std::size_t end = std::min(e, thighPitchRad.size());
+    std::vector<double> seg;
+    for (std::size_t k = b; k + factor <= end; k += factor) {
+      double block = 0.0;
+      for (std::size_t i = 0; i < factor; ++i) block += thighPitchRad[k + i];
+      seg.push_back(block / static_cast<double>(factor));
+    }
+    const std::size_t len = seg.size();
     if (len < 2 * minLag) continue;
-    const std::vector<double> seg(thighPitchRad.begin() + static_cast<std::ptrdiff_t>(b),
-                                  thighPitchRad.begin() + static_cast<std::ptrdiff_t>(b + len));
     const std::size_t lagLimit = std::min(maxLag, len / 2);
     const std::vector<double> r = autocorrelation(seg, lagLimit);
     for (std::size_t lag = 0; lag <= lagLimit; ++lag) sum[lag] += static_cast<double>(len) * r[lag];
@@ -90,7 +99,7 @@ double estimateCycleS(const std::vector<double>& thighPitchRad, const std::vecto
   for (std::size_t p : peaks) best = std::max(best, sum[p]);
   if (best < 0.2) return std::numeric_limits<double>::quiet_NaN();
   for (std::size_t p : peaks) {
-    if (sum[p] >= 0.8 * best) return refine(sum, p, true) / rateHz;
+    if (sum[p] >= 0.8 * best) return refine(sum, p, true) / rate;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }
@@ -143,7 +152,15 @@ SideEventPositions detectShankGyroEvents(const std::vector<double>& lateralRateR
     const std::size_t next = i + 1 < peaks.size() ? peaks[i + 1] : end;
     // Toe off: the rate's trough just before the swing, when the shank stops rotating backwards.
     const std::size_t toLo = std::max(prev, p >= toSearch ? p - toSearch : begin);
-    std::size_t to = argMin(lateralRateRadS, toLo, p);
+    // The trough the swing rises from: the last local minimum before the peak that is deep
+    // (within 30 % of the window's lowest value, measured from the peak down); the window may
+    // also hold the previous stance's troughs, which are not toe off.
+    const std::size_t deepest = argMin(lateralRateRadS, toLo, p);
+    std::size_t to = deepest;
+    const double deepLevel = lateralRateRadS[deepest] + 0.3 * (lateralRateRadS[p] - lateralRateRadS[deepest]);
+    for (std::size_t k : localMinima(lateralRateRadS, toLo, p)) {
+      if (lateralRateRadS[k] <= deepLevel) to = k;
+    }
     double toPos = refine(lateralRateRadS, to, params.subSampleTiming);
     if (params.toeOffRiseFraction > 0.0 && to < p) {
       const double level = lateralRateRadS[to] + params.toeOffRiseFraction * (lateralRateRadS[p] - lateralRateRadS[to]);
@@ -177,7 +194,7 @@ SideEventPositions detectShankGyroEvents(const std::vector<double>& lateralRateR
       // The impact begins between the sample before the jump and the jump.
       if (bestJolt > 0.0) fsPos = static_cast<double>(best) - 0.5;
     }
-    if (to < p && to > toLo) out.toeOff.push_back(toPos);
+    if (to < p && (to > toLo || toLo == prev)) out.toeOff.push_back(toPos);
     if (fsFound) out.footStrike.push_back(fsPos);
     out.swingPeak.push_back(static_cast<double>(p));
   }
