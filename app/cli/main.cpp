@@ -28,6 +28,10 @@ const std::vector<Command>& commands() {
       {"record", "--port PATH --protocol kit|witmotion --out SESSION [--seconds N] [--baud B] [--patient ID]",
        "record a session from the kit or WitMotion modules without a window (docs/session-files.md)", runRecord},
 #endif
+      {"report", "SESSION_OR_CSV --pdf OUT.pdf [--csv DIR] [--compare EARLIER] [--paper a4|letter]",
+       "the clinical gait report as PDF (docs/reports.md), optionally against an earlier session", runReport},
+      {"export", "SESSION_OR_CSV --format csv|sto|mot|bvh --out PATH",
+       "the analysis for other tools: CSV tables (PATH a folder), OpenSense .sto, OpenSim .mot, BVH", runExport},
   };
   return table;
 }
