@@ -4,6 +4,8 @@
 #include "app/kit-emulator/emulator.h"
 #include "core/io/errors.h"
 #include "core/io/recording_csv.h"
+#include "core/sim/scenario.h"
+#include "core/sim/simulate.h"
 
 #include <atomic>
 #include <cmath>
@@ -20,7 +22,8 @@ std::atomic<bool> gStop{false};
 void onSignal(int) { gStop = true; }
 
 constexpr const char* kUsage =
-    "usage: gaittracker-kit-emulator --recording REC.csv [options]\n"
+    "usage: gaittracker-kit-emulator --recording REC.csv | --scenario NAME [options]\n"
+    "  --scenario NAME            stream a simulated walk (gaittracker-cli simulate --list)\n"
     "  --protocol kit|witmotion   what to speak (default kit; witmotion opens four ports)\n"
     "  --link PATH                keep a symbolic link PATH to the pty (PATH-0..3 for witmotion)\n"
     "  --baud N                   pace the output to N baud (default 115200)\n"
@@ -33,7 +36,7 @@ constexpr const char* kUsage =
     "  --stall-at S --stall-for N             send nothing for N seconds, then the backlog\n"
     "  --first-counter N          the device's sample counter at the start (to test its wrap)\n"
     "  --clock-offset M:S --clock-drift M:PPM WitMotion module M's clock error\n"
-    "  --seed N                   seed of the fault generator\n";
+    "  --seed N                   seed of the fault generator and of the simulated walk\n";
 
 bool number(const std::string& s, double& v) {
   char* end = nullptr;
@@ -50,7 +53,7 @@ int usage(const std::string& why) {
 
 int main(int argc, char** argv) {
   gt::emu::Options o;
-  std::string recording;
+  std::string recording, scenarioName;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string& out) {
@@ -71,6 +74,8 @@ int main(int argc, char** argv) {
       return usage("unknown option or missing value: " + a);
     } else if (a == "--recording") {
       recording = v;
+    } else if (a == "--scenario") {
+      scenarioName = v;
     } else if (a == "--link") {
       o.linkPath = v;
     } else if (a == "--protocol") {
@@ -110,9 +115,11 @@ int main(int argc, char** argv) {
       return usage("unknown option " + a);
     }
   }
-  if (recording.empty()) return usage("--recording REC.csv is required");
+  if (recording.empty() == scenarioName.empty()) return usage("give one of --recording REC.csv and --scenario NAME");
   try {
-    gt::emu::Emulator emulator(gt::io::readRecordingCsv(recording), o);
+    gt::emu::Emulator emulator(recording.empty() ? gt::sim::simulate(gt::sim::scenario(scenarioName), o.seed).recording
+                                                 : gt::io::readRecordingCsv(recording),
+                               o);
     emulator.open();
     const auto slaves = emulator.slavePaths();
     const auto links = emulator.linkPaths();

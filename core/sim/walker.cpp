@@ -40,9 +40,9 @@ constexpr double kMaxSwingKneeDeg = 100.0; // share of the swing by which the kn
 constexpr double kTrailSoftnessRad = 0.03; // the trailing foot's choice between planned and needed pitch
 constexpr double kToeRiseSoftnessRad =
     0.002; // a foot rising on its toe to keep the leg in reach // smoothing of "the heel cannot go below the ground"
-constexpr double kKneeFollowsPelvis = 0.3; // share of the pelvis's heading the knee takes against the foot's
+constexpr double kKneeFollowsPelvis = 0.3;   // share of the pelvis's heading the knee takes against the foot's
 constexpr double kRollCurvatureFadeS = 0.05; // a planned roll's acceleration at the other foot's strike fades after it
-constexpr double kTrailFollowS = 0.05; // before the other foot's strike a trailing foot turns to follow its knee
+constexpr double kTrailFollowS = 0.05;       // before the other foot's strike a trailing foot turns to follow its knee
 // The heel pad and the shoe stop the landing heel: the force builds up over kPadRiseS and the
 // velocity decays with kPadStopS, so the heel stops within about 20 ms, having compressed the pad
 // by its landing velocity times (kPadStopS + kPadRiseS).
@@ -418,8 +418,8 @@ void Walker::planTrailingRolls() {
       const PelvisGeometry g = pelvisGeometry(landing->fs);
       const Eigen::Vector3d hip =
           flat(g.xy, landing->heightAtStrikeM) + g.hipOffset[static_cast<std::size_t>(index(s))];
-      const double needed = toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)),
-                                                padOffset(st, landing->fs));
+      const double needed =
+          toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)), padOffset(st, landing->fs));
       if (!std::isfinite(needed) || needed > -kDeg) {
         st.ho = std::max(st.ho, landing->fs); // the heel stays down until the other foot lands
         continue;
@@ -452,8 +452,8 @@ void Walker::planTrailingRolls() {
         st.ho = ho;
         span = st.rollToS - st.ho;
         // The pad springs back from heel off on, so the pitch depends on it.
-        st.rollPitch = toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)),
-                                           padOffset(st, landing->fs));
+        st.rollPitch =
+            toePitchForDistance(st, hip, hipToAnkleM(kneeTargetRad(st, landing->fs)), padOffset(st, landing->fs));
       };
       const auto handOver = [&] {
         landing->pre = 0.0;
@@ -678,7 +678,8 @@ double Walker::stancePitch(const Stance& st, double t) const {
     // slowing as the foot falls.
     const double x = std::max(0.0, (t - st.fs) / (st.ff - st.fs));
     const double x3 = x * x * x;
-    return st.pitchHs * (1.0 - x3 * (10.0 - 15.0 * x + 6.0 * x * x) - x * (1.0 - 6.0 * x * x + 8.0 * x3 - 3.0 * x3 * x));
+    return st.pitchHs *
+           (1.0 - x3 * (10.0 - 15.0 * x + 6.0 * x * x) - x * (1.0 - 6.0 * x * x + 8.0 * x3 - 3.0 * x3 * x));
   }
   if (t <= st.ho) return 0.0;
   if (st.shapedRoll) {
@@ -722,8 +723,8 @@ Walker::FootPose Walker::stanceFoot(const Stance& st, double t, const Eigen::Vec
       const double solved = toePitchForDistance(st, *hip, hipToAnkleM(kneeTargetRad(st, t)), pad);
       if (std::isfinite(solved)) {
         const double half = 0.5 * (solved - fp.pitch);
-        const double lower =
-            0.5 * (solved + fp.pitch) - std::sqrt(half * half + kTrailSoftnessRad * kTrailSoftnessRad) + kTrailSoftnessRad;
+        const double lower = 0.5 * (solved + fp.pitch) -
+                             std::sqrt(half * half + kTrailSoftnessRad * kTrailSoftnessRad) + kTrailSoftnessRad;
         fp.pitch = (1.0 - share) * fp.pitch + share * lower;
       }
     }

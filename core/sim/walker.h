@@ -95,8 +95,8 @@ private:
     // off, after, continued with the acceleration fading.
     double rollToS = 0.0, rollPitch = 0.0, rollRate = 0.0, rollAcc = 0.0, rollA = 0.0, rollB = 0.0, rollC = 0.0;
     bool shapedRoll = false;
-    double heightAtStrikeM = 0.0;   // pelvis height at which this leg lands with its target knee
-    double heightSlopeMS = 0.0;     // and its rate and acceleration just after the strike
+    double heightAtStrikeM = 0.0; // pelvis height at which this leg lands with its target knee
+    double heightSlopeMS = 0.0;   // and its rate and acceleration just after the strike
     double heightCurvatureMS2 = 0.0;
     Eigen::Vector3d landingVelocity = Eigen::Vector3d::Zero(); // of the heel as it touches: the pad stops it
   };

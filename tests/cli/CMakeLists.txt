@@ -7,3 +7,5 @@ gt_add_test(NAME test_cli_report SOURCES test_cli_report.cpp LIBS gt_session LAB
 add_dependencies(test_cli_report gaittracker-cli)
 gt_add_test(NAME test_cli_simulate SOURCES test_cli_simulate.cpp LIBS gt_io LABELS cli sim)
 add_dependencies(test_cli_simulate gaittracker-cli)
+gt_add_test(NAME test_kit_emulator_scenario SOURCES test_kit_emulator_scenario.cpp LIBS gt_sim LABELS cli sim TIMEOUT 120)
+add_dependencies(test_kit_emulator_scenario gaittracker-kit-emulator)
