@@ -5,6 +5,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace gt;
@@ -182,6 +183,54 @@ private slots:
         }
       }
     }
+  }
+
+  // The heel pad stops the landing heel, so the foot strike is where the leg's sensors read
+  // their impact: from 150 ms before to 250 ms after the strike (terminal swing and the loading
+  // response), exact shank and thigh sensors read their largest specific force within 10 ms
+  // after it. A heel stopped from about 0.2 m/s within about 10 ms decelerates by well over 1 g,
+  // so that largest reading exceeds 2 g. (Not yet for the last swing before a closing step: it
+  // swings too fast late, see docs/simulator.md.)
+  void footStrike_isWhereTheLegReadsItsImpact() {
+    Scenario sc = scenario("ideal");
+    Rng rng = gaitStream(1);
+    const Walker walker(sc, rng);
+    const SensorRig rig(sc, walker, 1);
+    std::vector<double> strikesS;
+    for (const GaitEvent& e : walker.events()) {
+      if (e.type == EventType::FootStrike) strikesS.push_back(e.timeS);
+    }
+    const auto beforeClosing = [&](double t) {
+      const auto next = std::upper_bound(strikesS.begin(), strikesS.end(), t);
+      if (next == strikesS.end()) return false;
+      for (const WalkingBout& b : walker.bouts()) {
+        if (*next == b.closingStrikeS) return true;
+      }
+      return false;
+    };
+    int strikes = 0;
+    for (const GaitEvent& e : walker.events()) {
+      if (e.type != EventType::FootStrike || beforeClosing(e.timeS)) continue;
+      ++strikes;
+      for (Segment seg : {shankOf(e.side), thighOf(e.side)}) {
+        const std::size_t i = static_cast<std::size_t>(index(seg));
+        double peak = 0.0, peakAtS = 0.0;
+        for (double t = e.timeS - 0.15; t < e.timeS + 0.25; t += 1e-3) {
+          const double a = rig.exact(t)[i].accSensorMs2.norm();
+          if (a > peak) {
+            peak = a;
+            peakAtS = t;
+          }
+        }
+        QVERIFY2(peakAtS >= e.timeS && peakAtS <= e.timeS + 0.01 && peak > 2 * sc.gravityMs2,
+                 qPrintable(QString("%1 strike at %2 s: largest %3 m/s2 at %4 ms")
+                                .arg(QString::fromUtf8(segmentName(seg).data()))
+                                .arg(e.timeS)
+                                .arg(peak)
+                                .arg((peakAtS - e.timeS) * 1000)));
+      }
+    }
+    QVERIFY(strikes >= 20);
   }
 
   // The body is carried over the stance foot: a heel or toe on the ground stays where it is.
