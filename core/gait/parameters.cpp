@@ -163,8 +163,15 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
       leg.leverArm = Eigen::Vector3d::Zero();
     } else if (known && known->has_value()) {
       leg.leverArm = **known;
+      if (sp.adaptiveFlatWindow) placeFlatWindows(motion, leg.stances, leg.leverArm, rate, sp);
     } else {
       leg.leverArm = estimateLeverArm(motion, leg.stances, rate, prior);
+      if (sp.adaptiveFlatWindow) {
+        // With a first lever arm the stillest windows can be found; the lever arm is then
+        // estimated again over them.
+        placeFlatWindows(motion, leg.stances, leg.leverArm, rate, sp);
+        leg.leverArm = estimateLeverArm(motion, leg.stances, rate, prior);
+      }
       if (known) *known = leg.leverArm;
     }
     for (std::size_t j = 0; j + 1 < leg.stances.size(); ++j) {

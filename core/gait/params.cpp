@@ -25,6 +25,7 @@ PipelineParams PipelineParams::paper() {
   p.spatial.zeroVelocity = ZeroVelocityModel::PaperStill;
   p.spatial.kneeAngle = KneeAngleMethod::SagittalDifference;
   p.spatial.priorRatioSd = 0.0; // plain least squares
+  p.spatial.adaptiveFlatWindow = false;
   p.spatial.robustHuberM = 0.0;
   return p;
 }
@@ -64,6 +65,7 @@ std::vector<std::pair<std::string, std::string>> describeParams(const PipelinePa
                  p.spatial.zeroVelocity == ZeroVelocityModel::PaperStill ? "paper_still" : "lever_arm");
   d.emplace_back("cleaning.filter_before_orientation", p.cleaning.filterBeforeOrientation ? "true" : "false");
   d.emplace_back("spatial.knee_angle", p.spatial.kneeAngle == KneeAngleMethod::Hinge ? "hinge" : "sagittal_difference");
+  d.emplace_back("spatial.adaptive_flat_window", p.spatial.adaptiveFlatWindow ? "true" : "false");
   d.emplace_back("spatial.prior_thigh_shank_ratio", num(p.spatial.priorThighShankRatio));
   d.emplace_back("spatial.prior_ratio_sd", num(p.spatial.priorRatioSd));
   d.emplace_back("subject.thigh_length_m", num(p.subject.thighLengthM));

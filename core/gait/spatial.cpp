@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gt {
 
@@ -92,6 +93,60 @@ Eigen::Vector3d estimateLeverArm(const SegmentMotion& motion, const std::vector<
     for (std::size_t i = 0; i < rows.size(); ++i) weight[i] = res[i] <= 2.0 * scale ? 1.0 : 2.0 * scale / res[i];
   }
   return r;
+}
+
+void placeFlatWindows(const SegmentMotion& motion, std::vector<Stance>& stances, const Eigen::Vector3d& leverArmSensorM,
+                      double rateHz, const SpatialParams& params) {
+  constexpr double kCutoffHz = 5.0; // as for the lever arm: the stance's rotation, not the ringing
+  const std::size_t n = motion.size();
+  for (Stance& s : stances) {
+    if (s.fromStanding || s.flatEnd <= s.flatBegin) continue;
+    const double stance = std::max(1.0, s.toeOffPos - s.footStrikePos);
+    const std::size_t len = s.flatEnd - s.flatBegin;
+    const auto lo =
+        static_cast<std::size_t>(std::max(0.0, std::ceil(s.footStrikePos + params.flatSearchBeginFraction * stance)));
+    const auto hi = std::min(n, static_cast<std::size_t>(std::max(
+                                    0.0, std::floor(s.footStrikePos + params.flatSearchEndFraction * stance))) +
+                                    1);
+    if (hi < lo + len + 2 || lo == 0) continue;
+    // Filter a little beyond the range so that its ends are clean.
+    const std::size_t margin = static_cast<std::size_t>(0.2 * rateHz);
+    const std::size_t a0 = lo > margin ? lo - margin : 0, a1 = std::min(n, hi + margin);
+    std::array<std::vector<double>, 6> x;
+    for (auto& c : x) c.resize(a1 - a0);
+    for (std::size_t k = a0; k < a1; ++k) {
+      const Eigen::Vector3d w = motion.gyr(k), a = motion.acc(k);
+      for (std::size_t i = 0; i < 3; ++i) {
+        x[i][k - a0] = w[static_cast<Eigen::Index>(i)];
+        x[3 + i][k - a0] = a[static_cast<Eigen::Index>(i)];
+      }
+    }
+    for (auto& c : x) filtFilt(c, kCutoffHz, rateHz);
+    // The ankle's squared acceleration at each sample of the range, then the window with the
+    // least in sum (prefix sums).
+    std::vector<double> cumulative(hi - lo + 1, 0.0);
+    for (std::size_t k = lo; k < hi; ++k) {
+      const std::size_t i = k - a0;
+      const std::size_t ip = std::min(i + 1, x[0].size() - 1), im = i > 0 ? i - 1 : 0;
+      const Eigen::Vector3d w(x[0][i], x[1][i], x[2][i]);
+      const Eigen::Vector3d alpha = Eigen::Vector3d(x[0][ip] - x[0][im], x[1][ip] - x[1][im], x[2][ip] - x[2][im]) *
+                                    (rateHz / static_cast<double>(ip - im));
+      const Eigen::Vector3d r = motion.sensorToGlobal(k) * leverArmSensorM;
+      const Eigen::Vector3d ankle = Eigen::Vector3d(x[3][i], x[4][i], x[5][i]) - alpha.cross(r) - w.cross(w.cross(r));
+      cumulative[k - lo + 1] = cumulative[k - lo] + ankle.squaredNorm();
+    }
+    std::size_t best = s.flatBegin;
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (std::size_t b = lo; b + len <= hi; ++b) {
+      const double cost = cumulative[b + len - lo] - cumulative[b - lo];
+      if (cost < bestCost) {
+        bestCost = cost;
+        best = b;
+      }
+    }
+    s.flatBegin = best;
+    s.flatEnd = best + len;
+  }
 }
 
 Eigen::Vector3d StanceToStance::ankleAt(double position) const {

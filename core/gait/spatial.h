@@ -30,6 +30,12 @@ struct SpatialParams {
   // Mid-stance, where the foot is flat and the ankle still, as fractions of the stance time.
   double flatBeginFraction = 0.15;
   double flatEndFraction = 0.45;
+  // Where in the stance the foot is flat depends on the person and the speed: the window of the
+  // same length is moved, within this range of the stance, to where the ankle (the sensor less
+  // the lever arm) accelerates least. false: the fixed fractions above, as the paper.
+  bool adaptiveFlatWindow = true;
+  double flatSearchBeginFraction = 0.05;
+  double flatSearchEndFraction = 0.70;
   // Eq. 16 is nearly collinear at a steady speed: a weak population prior on the thigh/shank
   // ratio keeps it identifiable (Winter's anthropometry: thigh 0.245 H, shank 0.246 H).
   double priorThighShankRatio = 1.0;
@@ -82,6 +88,12 @@ struct SegmentMotion {
 // `prior` (the unobservable component along the rotation axis stays at the prior).
 Eigen::Vector3d estimateLeverArm(const SegmentMotion& motion, const std::vector<Stance>& stances, double rateHz,
                                  const Eigen::Vector3d& prior);
+
+// Moves each stance's flat window (keeping its length) to where, within the search range of
+// SpatialParams, the ankle's acceleration alpha x r + omega x (omega x r) taken off the sensor's
+// is smallest: there the ankle is stillest. Stances from standing are left alone.
+void placeFlatWindows(const SegmentMotion& motion, std::vector<Stance>& stances, const Eigen::Vector3d& leverArmSensorM,
+                      double rateHz, const SpatialParams& params);
 
 // Eq. 13-15 between two stances of the same foot: the sensor's acceleration integrated from one
 // mid-stance to the next, with the velocity error taken as a constant acceleration offset fitted
