@@ -441,7 +441,13 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
       // The hinge fixed the thigh relative to its shank: it turns with it.
       if (params.alignment.hingeRefinesThighs) lateralAngle[static_cast<std::size_t>(index(thighOf(side)))] += eps;
     }
+    tracked = Tracked{}; // the first pass's copy goes before the second's is made (an hour is large)
     tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment);
+  }
+  // The reference-frame attitudes have all gone into `tracked`: free them for what follows.
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    std::vector<Eigen::Quaternionf>().swap(o.sensorToRef[s]);
+    std::vector<Eigen::Vector3f>().swap(o.gyrBiasRadS[s]);
   }
   stagesFrom(tracked, result, nullptr);
   for (std::size_t k = 0; k < o.n; ++k) result.poses[k].index = rec.frames[k].index;
