@@ -26,6 +26,10 @@ struct AlignmentParams {
   // ... and at least this many gait cycles: at 0.2 m/s a cycle lasts over 2 s, and a window
   // without a leg's swing cannot tell that leg's forward from backward. 0: pcaWindowS alone.
   double pcaWindowCycles = 2.0;
+  // A thigh leaning backward of its standing pose by more than this on average over the window
+  // has its lateral axis reversed (walking thighs lean forward by 5-12 deg on average; within
+  // the margin the rate's skew decides). With hingeRefinesThighs.
+  double thighLeanMarginDeg = 1.0;
   HeadingFusion fusion = HeadingFusion::RatioCircular;
   double maxYawChangeInWindowDeg = 20.0; // a window turning more than this is not straight walking
   double walkSettleS = 1.0;              // skip gait initiation before looking for the window

@@ -99,10 +99,6 @@ Tracked track(const Oriented& o, const std::vector<Frame>& frames,
   return t;
 }
 
-// A mean backward lean beyond this is taken as a reversed lateral axis (walking thighs lean
-// forward by 5-12 deg on average; within the margin the rate's skew decides).
-constexpr double kThighLeanMarginRad = 1.0 / kDegPerRad;
-
 // Sets each thigh's heading so that its knee is a hinge with its (already aligned) shank.
 void refineThighsByHinge(const Oriented& o, const std::vector<bool>& walking, double rate,
                          std::array<double, kSegmentCount>& angle) {
@@ -159,7 +155,7 @@ std::array<double, kSegmentCount> alignSensors(const Oriented& o, const std::vec
         sumPitch += std::atan2(u.y(), -u.z());
       }
       const double meanPitchRad = sumPitch / static_cast<double>(std::max<std::size_t>(1, window.end - window.begin));
-      if (meanPitchRad < -kThighLeanMarginRad) angle[t] = wrapAngleRad(angle[t] + kPi);
+      if (meanPitchRad < -params.thighLeanMarginDeg / kDegPerRad) angle[t] = wrapAngleRad(angle[t] + kPi);
     }
     refineThighsByHinge(o, walking, rate, angle);
   }

@@ -63,6 +63,8 @@ struct StreamingAnalyzer::Impl {
   // The shanks' lateral rate unfiltered: the event detector filters it forwards and backwards
   // over the history, as offline, so live and offline events agree.
   std::array<std::deque<double>, 2> lateralRateRaw;
+  std::size_t nextCycleCheck = 0; // history size at which the alignment's cycle is looked at again
+  double alignWindowS = 0.0;
   std::deque<bool> walkingFlags;
   RunningMean walkingPower;
 
@@ -181,18 +183,48 @@ struct StreamingAnalyzer::Impl {
       yaw[s].reserve(gyrRef[s].size());
       for (const auto& g : gyrRef[s]) yaw[s].push_back(g.z());
     }
+    // The window spans two gait cycles as offline (a slow leg's swing must be in it); the cycle
+    // from the shank's rate of turning, looked at twice a second.
+    AlignmentParams ap = p.alignment;
+    if (ap.pcaWindowCycles > 0.0) {
+      if (walking.size() >= nextCycleCheck) {
+        nextCycleCheck = walking.size() + static_cast<std::size_t>(0.5 * rate);
+        std::vector<double> rateNorm;
+        rateNorm.reserve(gyrRef[index(Segment::LeftShank)].size());
+        for (const auto& g : gyrRef[index(Segment::LeftShank)]) rateNorm.push_back(g.norm());
+        const double c = estimateCycleS(rateNorm, walking, rate, p.events);
+        if (std::isfinite(c)) alignWindowS = std::max(p.alignment.pcaWindowS, ap.pcaWindowCycles * c);
+      }
+      ap.pcaWindowS = std::max(p.alignment.pcaWindowS, alignWindowS);
+    }
     // Only a window that ends now is new; earlier ones were looked at before.
-    const auto len = static_cast<std::size_t>(std::lround(p.alignment.pcaWindowS * rate));
+    const auto len = static_cast<std::size_t>(std::lround(ap.pcaWindowS * rate));
     if (walking.size() < len) return;
-    const std::optional<FrameRange> w = findStraightWindow(walking, yaw, rate, p.alignment, walking.size() - len);
+    const std::optional<FrameRange> w = findStraightWindow(walking, yaw, rate, ap, walking.size() - len);
     if (!w) return;
+    std::array<double, kSegmentCount> angle{};
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       const std::vector<Eigen::Vector3d> acc(accRef[s].begin() + static_cast<std::ptrdiff_t>(w->begin),
                                              accRef[s].begin() + static_cast<std::ptrdiff_t>(w->end));
       const std::vector<Eigen::Vector3d> gyr(gyrRef[s].begin() + static_cast<std::ptrdiff_t>(w->begin),
                                              gyrRef[s].begin() + static_cast<std::ptrdiff_t>(w->end));
       const HeadingEstimate h = estimateHeading(acc, gyr, p.alignment);
-      refToGlobal[s] = quatAboutZ(-(h.valid ? h.lateralAngleRad : 0.0));
+      angle[s] = h.valid ? h.lateralAngleRad : 0.0;
+      if (isThigh(static_cast<Segment>(s)) && p.alignment.hingeRefinesThighs) {
+        // As offline: a thigh that leans backward on average is reversed.
+        const Eigen::Quaterniond toGlobal = quatAboutZ(-angle[s]);
+        const Eigen::Quaterniond standInv = (toGlobal * standingAttitude[s]).conjugate();
+        double sumPitch = 0.0;
+        for (std::size_t k = w->begin; k < w->end; ++k) {
+          const Eigen::Vector3d u = toGlobal * qRef[s][k] * standInv * Eigen::Vector3d(0, 0, -1);
+          sumPitch += std::atan2(u.y(), -u.z());
+        }
+        if (sumPitch / static_cast<double>(w->end - w->begin) < -p.alignment.thighLeanMarginDeg / kDegPerRad)
+          angle[s] = wrapAngleRad(angle[s] + kPi);
+      }
+    }
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      refToGlobal[s] = quatAboutZ(-angle[s]);
       // The standing pose is the filters' start; the reference frame began there.
       standingInv[s] = (refToGlobal[s] * standingAttitude[s]).conjugate();
       std::vector<double> tw;
