@@ -176,6 +176,9 @@ struct StreamingAnalyzer::Impl {
     trimHistory();
   }
 
+  // Walking this long without a straight window: align on a turning one.
+  static constexpr double kTurningFallbackS = 10.0;
+
   void tryAlign(Update& up) {
     const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
     std::array<std::vector<double>, kSegmentCount> yaw;
@@ -200,8 +203,17 @@ struct StreamingAnalyzer::Impl {
     // Only a window that ends now is new; earlier ones were looked at before.
     const auto len = static_cast<std::size_t>(std::lround(ap.pcaWindowS * rate));
     if (walking.size() < len) return;
-    const std::optional<FrameRange> w = findStraightWindow(walking, yaw, rate, ap, walking.size() - len);
-    if (!w) return;
+    std::optional<FrameRange> w = findStraightWindow(walking, yaw, rate, ap, walking.size() - len);
+    if (!w) {
+      // A walk that keeps turning (a circle) has no straight window: after a while of walking,
+      // align on the latest window anyway, as offline does, and say so.
+      std::size_t run = 0;
+      while (run < walking.size() && walking[walking.size() - 1 - run]) ++run;
+      if (static_cast<double>(run) < kTurningFallbackS * rate) return;
+      w = FrameRange{walking.size() - len, walking.size()};
+      up.warnings.push_back("no straight walk found: the forward direction comes from a stretch that turns and is "
+                            "less certain");
+    }
     std::array<double, kSegmentCount> angle{};
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       const std::vector<Eigen::Vector3d> acc(accRef[s].begin() + static_cast<std::ptrdiff_t>(w->begin),

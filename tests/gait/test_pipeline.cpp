@@ -190,6 +190,26 @@ private slots:
     }
   }
 
+  // A walk that never goes straight (a circle) still gets a live skeleton, with a warning.
+  void streaming_alignsOnACircleToo() {
+    sim::Scenario sc = sim::scenario("circle");
+    sc.protocol.segments = {sim::WalkSegment::turn(-900, 1.8)}; // no straight lead-in
+    const sim::Simulation s = sim::simulate(sc, 3);
+    StreamingAnalyzer live(s.recording.rateHz);
+    std::size_t events = 0;
+    bool tracked = false, warned = false;
+    for (const Frame& f : s.recording.frames) {
+      const StreamingAnalyzer::Update u = live.push(f);
+      events += u.events.size();
+      tracked = tracked || u.state == StreamingAnalyzer::State::Tracking;
+      for (const std::string& w : u.warnings) warned = warned || w.find("no straight walk") != std::string::npos;
+    }
+    QVERIFY(tracked);
+    QVERIFY(warned);
+    // Two events per stride of the walk that remains after the fallback's 10 s.
+    QVERIFY(events >= s.truth.events.size() / 3);
+  }
+
   // Bad and awkward recordings: a clear warning, never a crash and never invented strides.
   void empty_or_outOfRangeRate_isAnAnalysisError() {
     Recording empty;
