@@ -268,7 +268,6 @@ struct StreamingAnalyzer::Impl {
     }
     aligned = true;
     state = State::Tracking;
-    (void)up;
   }
 
   void track(const Frame& frame, Update& up) {
