@@ -99,10 +99,6 @@ Tracked track(const Oriented& o, const std::vector<Frame>& frames,
   return t;
 }
 
-// A mean backward lean beyond this is taken as a reversed lateral axis (walking thighs lean
-// forward by 5-12 deg on average; within the margin the rate's skew decides).
-constexpr double kThighLeanMarginRad = 1.0 / kDegPerRad;
-
 // Sets each thigh's heading so that its knee is a hinge with its (already aligned) shank.
 void refineThighsByHinge(const Oriented& o, const std::vector<bool>& walking, double rate,
                          std::array<double, kSegmentCount>& angle) {
@@ -159,7 +155,7 @@ std::array<double, kSegmentCount> alignSensors(const Oriented& o, const std::vec
         sumPitch += std::atan2(u.y(), -u.z());
       }
       const double meanPitchRad = sumPitch / static_cast<double>(std::max<std::size_t>(1, window.end - window.begin));
-      if (meanPitchRad < -kThighLeanMarginRad) angle[t] = wrapAngleRad(angle[t] + kPi);
+      if (meanPitchRad < -params.thighLeanMarginDeg / kDegPerRad) angle[t] = wrapAngleRad(angle[t] + kPi);
     }
     refineThighsByHinge(o, walking, rate, angle);
   }
@@ -441,7 +437,13 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
       // The hinge fixed the thigh relative to its shank: it turns with it.
       if (params.alignment.hingeRefinesThighs) lateralAngle[static_cast<std::size_t>(index(thighOf(side)))] += eps;
     }
+    tracked = Tracked{}; // the first pass's copy goes before the second's is made (an hour is large)
     tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment);
+  }
+  // The reference-frame attitudes have all gone into `tracked`: free them for what follows.
+  for (std::size_t s = 0; s < kSegmentCount; ++s) {
+    std::vector<Eigen::Quaternionf>().swap(o.sensorToRef[s]);
+    std::vector<Eigen::Vector3f>().swap(o.gyrBiasRadS[s]);
   }
   stagesFrom(tracked, result, nullptr);
   for (std::size_t k = 0; k < o.n; ++k) result.poses[k].index = rec.frames[k].index;
