@@ -261,6 +261,7 @@ private slots:
   }
 
   void screenshot_ofPlayback() {
+    w_->messages()->hide(); // the bad file's message, dismissed
     pc_->resetView();
     pc_->seek(21.5);
     QTest::qWait(100);
@@ -279,6 +280,29 @@ private slots:
     QVERIFY2(test::countNear(shot, top, sky, 6) > top.width() * top.height() / 2, "the 3D view's top is not sky");
     QVERIFY2(test::countNear(shot, bottom, sky, 6) < bottom.width() * bottom.height() / 10,
              "the 3D view's bottom is not floor");
+  }
+  // Last: it replaces the demo. With the affected side entered, the parameters compare the
+  // affected side against the sound side.
+  void hemiplegicDemo_withTheAffectedSide() {
+    QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
+    w_->openFile(test::demoPath(QStringLiteral("demo-hemiplegic.csv")));
+    QVERIFY(loaded.wait(60000));
+    PatientDetails p = model_->patient();
+    p.affected = AffectedSide::Right;
+    p.ageYears = 64;
+    p.sex = Sex::Male;
+    p.walkingAid = QStringLiteral("cane");
+    model_->setPatient(p);
+    QTableWidget* table = w_->parameters()->table();
+    QVERIFY(table->horizontalHeaderItem(1)->text().startsWith(QStringLiteral("Affected (right)")));
+    QVERIFY(table->horizontalHeaderItem(2)->text().startsWith(QStringLiteral("Sound (left)")));
+    w_->skeleton()->setGhost(SkeletonView::Ghost::LeftOnRight);
+    pc_->seek(30.0);
+    QTest::qWait(100);
+    const QImage shot = test::grab(*w_);
+    QVERIFY(!shot.isNull());
+    QVERIFY(shot.save(test::screenshotPath(QStringLiteral("hemiplegic.png"))));
+    w_->skeleton()->setGhost(SkeletonView::Ghost::Off);
   }
 };
 
