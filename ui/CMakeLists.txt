@@ -3,6 +3,10 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/device/CMakeLists.txt)
   add_subdirectory(device)
 endif()
+# ui/library: the session library's widgets (ui/report is added from the top level: the CLI needs it).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/library/CMakeLists.txt)
+  add_subdirectory(library)
+endif()
 
 # gt_ui: the clinician's views. It shows what core computed and computes no gait parameter.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts 3DCore 3DRender 3DExtras 3DInput 3DLogic)
