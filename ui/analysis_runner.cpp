@@ -35,6 +35,7 @@ LoadOutcome loadAndAnalyse(const QString& path, const PipelineParams& params, Pr
                                        {"patient_name", info.patientName},
                                        {"date", info.date},
                                        {"clinician", info.clinician},
+                                       {"kit_id", info.kitId},
                                        {"notes", info.notes}}) {
         if (!value.empty()) loaded->metadata[key] = value;
       }

@@ -4,6 +4,8 @@
 #include "core/io/version.h"
 #include "ui/analysis_runner.h"
 #include "ui/app_paths.h"
+#include "ui/export_runner.h"
+#include "ui/library/library_window.h"
 #include "ui/live_panel.h"
 #include "ui/message_bar.h"
 #include "ui/parameter_panel.h"
@@ -19,11 +21,14 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -43,7 +48,7 @@ constexpr int kLayoutVersion = 1;
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), model_(new SessionModel(this)), playback_(new PlaybackController(model_, this)),
-      runner_(new AnalysisRunner(this)) {
+      runner_(new AnalysisRunner(this)), exporter_(new ExportRunner(this)) {
   setWindowTitle(tr("GaitTracker"));
   setAcceptDrops(true);
   setDockNestingEnabled(true);
@@ -128,11 +133,25 @@ MainWindow::MainWindow(QWidget* parent)
     status_->setText(
         tr("Analysis cancelled; %1 is still shown.").arg(model_->title().isEmpty() ? tr("nothing") : model_->title()));
   });
-  connect(model_, &SessionModel::reset, this, [this] {
-    setWindowTitle(model_->title().isEmpty() ? tr("GaitTracker") : tr("%1 - GaitTracker").arg(model_->title()));
+  connect(exporter_, &ExportRunner::finished, this, [this](const QString&, const QString& message) {
+    status_->setText(message);
+    messages_->show(MessageBar::Kind::Notice, message);
+  });
+  connect(exporter_, &ExportRunner::failed, this, [this](const QString&, const QString& message) {
+    status_->setText(model_->title());
+    messages_->show(MessageBar::Kind::Error, message);
   });
 
   buildMenus();
+  auto exportable = [this] {
+    const bool on = model_->mode() == SessionModel::Mode::File && model_->hasPoses();
+    for (QAction* a : exportActions_) a->setEnabled(on);
+  };
+  connect(model_, &SessionModel::reset, this, [this, exportable] {
+    setWindowTitle(model_->title().isEmpty() ? tr("GaitTracker") : tr("%1 - GaitTracker").arg(model_->title()));
+    exportable();
+  });
+  exportable();
   defaultState_ = saveState(kLayoutVersion);
   restoreLayout();
 }
@@ -172,6 +191,24 @@ void MainWindow::buildMenus() {
     live_->setFocus();
   });
   kit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  QAction* library = file->addAction(tr("Session &library..."), this, &MainWindow::showLibrary);
+  library->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+  file->addSeparator();
+  QAction* report =
+      file->addAction(tr("Export &report (PDF)..."), this, [this] { chooseExport(ExportFormat::ReportPdf, false); });
+  report->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  QAction* compared = file->addAction(tr("Export report &compared with an earlier session..."), this,
+                                      [this] { chooseExport(ExportFormat::ReportPdf, true); });
+  QMenu* dataMenu = file->addMenu(tr("Export &data"));
+  QAction* csv = dataMenu->addAction(tr("&CSV tables (strides, events, summary, kinematics, cycles)..."), this,
+                                 [this] { chooseExport(ExportFormat::CsvTables, false); });
+  QAction* sto = dataMenu->addAction(tr("OpenSim &orientations (.sto)..."), this,
+                                 [this] { chooseExport(ExportFormat::OpenSimSto, false); });
+  QAction* mot = dataMenu->addAction(tr("OpenSim &joint angles (.mot)..."), this,
+                                 [this] { chooseExport(ExportFormat::OpenSimMot, false); });
+  QAction* bvh =
+      dataMenu->addAction(tr("&BVH skeleton (.bvh)..."), this, [this] { chooseExport(ExportFormat::Bvh, false); });
+  exportActions_ = {report, compared, csv, sto, mot, bvh};
   file->addSeparator();
   QAction* shot = file->addAction(tr("Save &screenshot..."), this, &MainWindow::saveScreenshot);
   shot->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
@@ -267,6 +304,94 @@ void MainWindow::chooseFile() {
   dialog->setFileMode(QFileDialog::ExistingFile);
   connect(dialog, &QFileDialog::fileSelected, this, &MainWindow::openFile);
   dialog->open();
+}
+
+bool MainWindow::exportTo(ExportFormat format, const QString& path, const QString& earlierPath) {
+  if (model_->mode() != SessionModel::Mode::File || !model_->hasPoses()) {
+    messages_->show(MessageBar::Kind::Error,
+                    model_->isLive() ? tr("Stop the recording first: the session opens for export when it stops.")
+                                     : tr("Open a recording first: there is no analysed walk to export."));
+    return false;
+  }
+  if (QFileInfo(path) == QFileInfo(model_->sourcePath()) ||
+      (!earlierPath.isEmpty() && QFileInfo(path) == QFileInfo(earlierPath))) {
+    messages_->show(MessageBar::Kind::Error, tr("Choose another file to export to: %1 is a recording.").arg(path));
+    return false;
+  }
+  ExportJob job;
+  job.format = format;
+  job.outPath = path;
+  // The worker's own copy: the views may open another file while it writes.
+  job.analysis = std::make_shared<const AnalysisResult>(model_->result());
+  job.header = report::headerFromMetadata(model_->metadata(), model_->sourcePath().toStdString());
+  job.earlierPath = earlierPath;
+  if (QLocale().measurementSystem() == QLocale::ImperialUSSystem) job.paper = report::Paper::Letter;
+  status_->setText(tr("Writing %1...").arg(QFileInfo(path).fileName()));
+  exporter_->start(std::move(job));
+  return true;
+}
+
+void MainWindow::chooseExport(ExportFormat format, bool compare) {
+  const QString dir = QSettings().value(QStringLiteral("files/exportDirectory")).toString();
+  const QString base = QFileInfo(model_->sourcePath()).completeBaseName();
+  auto save = [this, format, dir, base](const QString& earlier) {
+    struct Kind {
+      QString title, filter, suffix;
+    };
+    const Kind kinds[] = {{tr("Export the report"), tr("PDF documents (*.pdf)"), QStringLiteral("pdf")},
+                          {tr("Export CSV tables into a folder"), QString(), QString()},
+                          {tr("Export OpenSim orientations"), tr("OpenSim tables (*.sto)"), QStringLiteral("sto")},
+                          {tr("Export OpenSim joint angles"), tr("OpenSim motions (*.mot)"), QStringLiteral("mot")},
+                          {tr("Export the skeleton as BVH"), tr("BVH motions (*.bvh)"), QStringLiteral("bvh")}};
+    const Kind& k = kinds[static_cast<int>(format)];
+    auto* dialog = new QFileDialog(this, k.title, dir);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    if (format == ExportFormat::CsvTables) {
+      dialog->setFileMode(QFileDialog::Directory);
+      dialog->setOption(QFileDialog::ShowDirsOnly);
+    } else {
+      dialog->setAcceptMode(QFileDialog::AcceptSave);
+      dialog->setNameFilter(k.filter);
+      dialog->setDefaultSuffix(k.suffix);
+      dialog->selectFile(base + QLatin1Char('.') + k.suffix);
+    }
+    connect(dialog, &QFileDialog::fileSelected, this, [this, format, earlier](const QString& path) {
+      QSettings().setValue(QStringLiteral("files/exportDirectory"), QFileInfo(path).absolutePath());
+      exportTo(format, path, earlier);
+    });
+    dialog->open();
+  };
+  if (!compare) return save(QString());
+  auto* dialog = new QFileDialog(this, tr("Choose the earlier session to compare with"),
+                                 QSettings().value(QStringLiteral("files/lastDirectory")).toString(),
+                                 tr("Recordings and sessions (*.csv *.gts);;All files (*)"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setFileMode(QFileDialog::ExistingFile);
+  connect(dialog, &QFileDialog::fileSelected, this, save);
+  dialog->open();
+}
+
+LibraryWindow* MainWindow::showLibrary() {
+  if (!library_) {
+    const QString folder = live_->sessionFolder();
+    if (!QDir(folder).exists() && QDir().mkpath(folder)) {
+      // Patient data: the folder is the owner's alone, like the session files in it.
+      QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    }
+    library_ = new LibraryWindow(folder, this);
+    library_->setWindowFlag(Qt::Window);
+    library_->setAttribute(Qt::WA_DeleteOnClose);
+    library_->resize(900, 500);
+    connect(library_, &LibraryWindow::openRequested, this, [this](const QString& path) {
+      openFile(path);
+      raise();
+      activateWindow();
+    });
+  }
+  library_->show();
+  library_->raise();
+  library_->activateWindow();
+  return library_;
 }
 
 void MainWindow::grabWindow(std::function<void(const QImage&)> done) {

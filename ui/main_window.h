@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QPointer>
 
 #include <functional>
 #include <memory>
@@ -16,6 +17,8 @@ class QToolButton;
 namespace gt::ui {
 
 class AnalysisRunner;
+class ExportRunner;
+class LibraryWindow;
 class LivePanel;
 class MessageBar;
 class ParameterPanel;
@@ -28,6 +31,7 @@ class StrideTable;
 class TransportBar;
 class TrendsView;
 struct LoadedAnalysis;
+enum class ExportFormat;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -49,6 +53,14 @@ public:
   MessageBar* messages() const { return messages_; }
   AnalysisRunner* runner() const { return runner_; }
   LivePanel* live() const { return live_; }
+  ExportRunner* exporter() const { return exporter_; }
+
+  // The analysis shown, written to `path` on a worker thread (what File > Export asks for after
+  // its dialog); `earlierPath` adds a comparison to a report. False, with a message shown, when
+  // there is nothing to export.
+  bool exportTo(ExportFormat format, const QString& path, const QString& earlierPath = {});
+  // The session library on the folder recordings go to (File > Session library).
+  LibraryWindow* showLibrary();
 
   // The window with its 3D view as drawn (see grabWithScene).
   void grabWindow(std::function<void(const QImage&)> done);
@@ -67,6 +79,7 @@ private:
   void buildMenus();
   void onLoaded(const std::shared_ptr<LoadedAnalysis>& loaded);
   void chooseFile();
+  void chooseExport(ExportFormat format, bool compare);
   void saveScreenshot();
   void showShortcuts();
   void restoreLayout();
@@ -76,6 +89,9 @@ private:
   SessionModel* model_;
   PlaybackController* playback_;
   AnalysisRunner* runner_;
+  ExportRunner* exporter_;
+  QPointer<LibraryWindow> library_;
+  QList<QAction*> exportActions_; // enabled while a file's analysis is shown
   MessageBar* messages_;
   SkeletonView* skeleton_;
   PlotsView* plots_;

@@ -116,6 +116,25 @@ private slots:
     QVERIFY(!view.grab().isNull()); // paints without a display
   }
 
+  // The fixture's recordings are two seconds of standing: no walk to compare. The analyses run on
+  // a worker thread (compare returns before they are done) and the failure is one line.
+  void compare_analysesOffTheGuiThread_andFailsInOneLine() {
+    Fixture f;
+    LibraryWindow w(QString::fromStdString(f.folder));
+    QSignalSpy shown(&w, &LibraryWindow::compareShown);
+    QSignalSpy failed(&w, &LibraryWindow::compareFailed);
+    w.compare("jane-march.gts", "omar.gts");
+    QVERIFY(w.isComparing());
+    QCOMPARE(shown.count() + failed.count(), 0);
+    QVERIFY(failed.wait(30000));
+    QVERIFY(!w.isComparing());
+    QCOMPARE(shown.count(), 0);
+    const QString message = failed.front().front().toString();
+    QVERIFY(!message.isEmpty());
+    QVERIFY(!message.contains('\n'));
+    QCOMPARE(w.status(), message);
+  }
+
   void unusableFolder_saysSoAndDoesNothing() {
     LibraryWindow w("/nonexistent/library");
     QVERIFY(!w.isOpen());

@@ -7,10 +7,12 @@
 
 #include "app/kit-emulator/emulator.h"
 #include "core/io/recording_csv.h"
+#include "ui/device/port_discovery.h"
 #include "ui/live_panel.h"
 #include "ui/playback_controller.h"
 #include "ui/session_model.h"
 
+#include <QComboBox>
 #include <QTemporaryDir>
 
 #include <atomic>
@@ -75,6 +77,10 @@ private slots:
     QVERIFY(w_->playback()->followsLive());
     QCOMPARE(w_->playback()->timeS(), model->endS());
     QCOMPARE(w_->skeleton()->shownPose(), model->result().poses.size() - 1);
+    // The port a connection succeeded on is remembered: the next kit panel offers it first.
+    QCOMPARE(device::lastUsedPort(), link_);
+    LivePanel next(model, w_->playback());
+    QCOMPARE(next.findChild<QComboBox*>()->currentText(), link_);
     w_->live()->disconnectKit();
     QVERIFY(!w_->live()->isConnected());
     QVERIFY(!model->isLive());

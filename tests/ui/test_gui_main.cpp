@@ -4,9 +4,15 @@
 // and a cancelled analysis leave the shown session alone; a screenshot of playback.
 #include "gui_support.h"
 
+#include "core/io/session/session_csv.h"
+#include "tests/report/pdf_text.h"
 #include "ui/analysis_runner.h"
 #include "ui/chart_pane.h"
 #include "ui/colours.h"
+#include "ui/export_runner.h"
+#include "ui/library/compare_view.h"
+#include "ui/library/library_window.h"
+#include "ui/live_panel.h"
 #include "ui/message_bar.h"
 #include "ui/parameter_panel.h"
 #include "ui/playback_controller.h"
@@ -24,6 +30,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QValueAxis>
+
+#include <sys/stat.h>
 
 using namespace gt;
 using namespace gt::ui;
@@ -48,6 +56,11 @@ bool playheadDrawnAt(QWidget* widget, double x, double top, double bottom) {
     best = std::max(best, total > 0 ? 100 * dark / total : 0);
   }
   return best > 50;
+}
+
+mode_t modeOf(const QString& path) {
+  struct stat st {};
+  return ::stat(path.toLocal8Bit().constData(), &st) == 0 ? (st.st_mode & 0777) : 0;
 }
 
 int differingPixels(const QImage& a, const QImage& b) {
@@ -281,6 +294,138 @@ private slots:
     QVERIFY2(test::countNear(shot, bottom, sky, 6) < bottom.width() * bottom.height() / 10,
              "the 3D view's bottom is not floor");
   }
+  // File > Export report: written on a worker thread (exportTo returns while the playhead plays
+  // on), a PDF, and owner-only as the export code writes every file (io::writeFileOwnerOnly:
+  // 0600 whatever the umask, which is set permissive here so that the mode proves it).
+  void exportReport_writesAnOwnerOnlyPdfOffTheGuiThread() {
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("demo-report.pdf"));
+    const mode_t umaskBefore = ::umask(022);
+    QSignalSpy done(w_->exporter(), &ExportRunner::finished);
+    QSignalSpy failed(w_->exporter(), &ExportRunner::failed);
+    pc_->seek(10.0);
+    pc_->play();
+    QVERIFY(w_->exportTo(ExportFormat::ReportPdf, pdf));
+    QVERIFY(w_->exporter()->isRunning());
+    QVERIFY(done.wait(60000));
+    pc_->pause();
+    ::umask(umaskBefore);
+    QCOMPARE(failed.count(), 0);
+    QCOMPARE(done.front().front().toString(), pdf);
+    QFile file(pdf);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(file.read(5), QByteArray("%PDF-"));
+    QCOMPARE(modeOf(pdf), mode_t(0600));
+    QVERIFY2(w_->messages()->text().contains(pdf), qPrintable(w_->messages()->text()));
+    // The report is of the session shown: its source and a stride count a reader can find.
+    const QString text = test::pdfText(pdf);
+    QVERIFY2(text.contains(QStringLiteral("demo-normal.csv")), "the report does not name its recording");
+    QVERIFY(test::pdfPages(pdf) >= 2);
+    QVERIFY(!text.contains(QStringLiteral("Change since the earlier session")));
+  }
+
+  // Compared with an earlier session (read and analysed on the worker too), the report gains
+  // its comparison section; an earlier file that is no recording fails in one line.
+  void exportReport_comparedWithAnEarlierSession() {
+    QTemporaryDir dir;
+    const QString pdf = dir.filePath(QStringLiteral("compared.pdf"));
+    QSignalSpy done(w_->exporter(), &ExportRunner::finished);
+    QSignalSpy failed(w_->exporter(), &ExportRunner::failed);
+    QVERIFY(w_->exportTo(ExportFormat::ReportPdf, pdf, test::demoPath(QStringLiteral("demo-hemiplegic.csv"))));
+    QVERIFY(done.wait(90000));
+    QCOMPARE(failed.count(), 0);
+    QVERIFY(test::pdfText(pdf).contains(QStringLiteral("Change since the earlier session")));
+
+    const QString notARecording = dir.filePath(QStringLiteral("notes.csv"));
+    QFile junk(notARecording);
+    QVERIFY(junk.open(QIODevice::WriteOnly));
+    junk.write("this is not a recording\n");
+    junk.close();
+    const QString never = dir.filePath(QStringLiteral("never.pdf"));
+    QVERIFY(w_->exportTo(ExportFormat::ReportPdf, never, notARecording));
+    QVERIFY(failed.wait(60000));
+    const QString message = failed.front().at(1).toString();
+    QVERIFY2(message.contains(QStringLiteral("notes.csv")) && !message.contains(QLatin1Char('\n')),
+             qPrintable(message));
+    QVERIFY(!QFileInfo::exists(never));
+    QCOMPARE(w_->messages()->kind(), MessageBar::Kind::Error);
+    w_->messages()->hide();
+  }
+
+  // File > Export data: the CSV tables into a folder and the BVH skeleton, owner-only.
+  void exportData_csvTablesAndBvh() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("tables"));
+    const QString bvh = dir.filePath(QStringLiteral("walk.bvh"));
+    QSignalSpy done(w_->exporter(), &ExportRunner::finished);
+    QVERIFY(w_->exportTo(ExportFormat::CsvTables, folder));
+    QVERIFY(w_->exportTo(ExportFormat::Bvh, bvh));
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 60000);
+    for (const char* table : {"strides.csv", "events.csv", "summary.csv", "kinematics.csv", "cycles.csv"}) {
+      const QString path = folder + QLatin1Char('/') + QLatin1String(table);
+      QVERIFY2(QFileInfo::exists(path), table);
+      QCOMPARE(modeOf(path), mode_t(0600));
+    }
+    // One stride per row after the header lines.
+    QFile strides(folder + QStringLiteral("/strides.csv"));
+    QVERIFY(strides.open(QIODevice::ReadOnly));
+    int rows = 0;
+    bool header = false;
+    for (const QByteArray& line : strides.readAll().split('\n')) {
+      if (line.isEmpty() || line.startsWith('#')) continue;
+      if (!header) {
+        header = true;
+        continue;
+      }
+      ++rows;
+    }
+    QCOMPARE(rows, static_cast<int>(model_->result().strides.size()));
+    QFile motion(bvh);
+    QVERIFY(motion.open(QIODevice::ReadOnly));
+    QVERIFY(motion.readLine().startsWith("HIERARCHY"));
+    QCOMPARE(modeOf(bvh), mode_t(0600));
+  }
+
+  // File > Session library on the folder recordings go to: it lists the sessions there, compares
+  // two on a worker thread (compare returns before the analyses are done) and opens one.
+  void library_listsComparesAndOpens() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("sessions"));
+    QVERIFY(QDir().mkpath(folder));
+    io::session::SessionInfo info;
+    info.patientId = "P-0042";
+    info.date = "2026-03-02T10:00";
+    io::session::importRecordingCsv(test::demoPath().toStdString(), (folder + "/a.gts").toStdString(), info);
+    info.date = "2026-04-06T10:00";
+    io::session::importRecordingCsv(test::demoPath(QStringLiteral("demo-hemiplegic.csv")).toStdString(),
+                                    (folder + "/b.gts").toStdString(), info);
+    w_->live()->setSessionFolder(folder);
+    LibraryWindow* library = w_->showLibrary();
+    QVERIFY(library->isOpen());
+    QVERIFY(library->isVisible());
+    QCOMPARE(library->shownFiles(), (QStringList{QStringLiteral("a.gts"), QStringLiteral("b.gts")}));
+
+    QSignalSpy shown(library, &LibraryWindow::compareShown);
+    QSignalSpy failed(library, &LibraryWindow::compareFailed);
+    library->compare(QStringLiteral("a.gts"), QStringLiteral("b.gts"));
+    QVERIFY(library->isComparing());
+    QCOMPARE(shown.count() + failed.count(), 0);
+    QVERIFY(shown.wait(90000));
+    QCOMPARE(failed.count(), 0);
+    auto* view = qobject_cast<CompareView*>(shown.front().front().value<QWidget*>());
+    QVERIFY(view);
+    QVERIFY(!std::isnan(view->pane(0).cursorTimeS()));
+    QVERIFY(!std::isnan(view->pane(1).cursorTimeS()));
+    view->close();
+
+    QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
+    emit library->openRequested(folder + QStringLiteral("/a.gts"));
+    QVERIFY(loaded.wait(60000));
+    QCOMPARE(model_->title(), QStringLiteral("a.gts"));
+    QCOMPARE(model_->metadata().at("patient_id"), std::string("P-0042"));
+    library->close();
+  }
+
   // Last: it replaces the demo. With the affected side entered, the parameters compare the
   // affected side against the sound side.
   void hemiplegicDemo_withTheAffectedSide() {

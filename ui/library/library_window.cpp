@@ -14,7 +14,6 @@
 #include <QFileDialog>
 #include <QFileSystemWatcher>
 #include <QFormLayout>
-#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -23,6 +22,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -359,35 +359,53 @@ QWidget* LibraryWindow::showTrend(const QString& patientId) {
   return view;
 }
 
-QWidget* LibraryWindow::compare(const QString& fileA, const QString& fileB) {
-  std::array<std::shared_ptr<const AnalysisResult>, 2> results;
-  std::array<QString, 2> titles;
+void LibraryWindow::compare(const QString& fileA, const QString& fileB) {
+  // What the worker needs, taken here: it never touches the library or this window.
+  struct Job {
+    std::array<std::string, 2> paths;
+    std::array<QString, 2> titles;
+    std::array<std::shared_ptr<const AnalysisResult>, 2> results;
+    QString error;
+  };
+  auto job = std::make_shared<Job>();
   const QString files[2] = {fileA, fileB};
-  QGuiApplication::setOverrideCursor(Qt::WaitCursor);
-  try {
-    for (int k = 0; k < 2; ++k) {
-      const std::string path = library_->folder() + "/" + files[k].toStdString();
-      results[static_cast<std::size_t>(k)] =
-          std::make_shared<const AnalysisResult>(analyze(io::session::loadRecordingAnyFormat(path)));
-      const auto e = library_->entry(files[k].toStdString());
-      titles[static_cast<std::size_t>(k)] = e ? qs(e->patientId + "  " + e->date + "  " + e->title) : files[k];
-    }
-  } catch (const AnalysisError& e) {
-    QGuiApplication::restoreOverrideCursor();
-    fail(qs(e.message));
-    return nullptr;
-  } catch (const std::exception& e) {
-    QGuiApplication::restoreOverrideCursor();
-    fail(oneLine(e.what()));
-    return nullptr;
+  for (std::size_t k = 0; k < 2; ++k) {
+    job->paths[k] = library_->folder() + "/" + files[k].toStdString();
+    const auto e = library_->entry(files[k].toStdString());
+    job->titles[k] = e ? qs(e->patientId + "  " + e->date + "  " + e->title) : files[k];
   }
-  QGuiApplication::restoreOverrideCursor();
-  auto* view = new CompareView(nullptr);
-  view->setAttribute(Qt::WA_DeleteOnClose);
-  view->setWindowTitle(tr("Compare %1 and %2").arg(fileA, fileB));
-  view->setSessions(titles[0], results[0], titles[1], results[1]);
-  view->show();
-  return view;
+  QThread* thread = QThread::create([job] {
+    try {
+      for (std::size_t k = 0; k < 2; ++k) {
+        job->results[k] =
+            std::make_shared<const AnalysisResult>(analyze(io::session::loadRecordingAnyFormat(job->paths[k])));
+      }
+    } catch (const AnalysisError& e) {
+      job->error = qs(e.message);
+    } catch (const std::exception& e) {
+      job->error = oneLine(e.what());
+    }
+  });
+  // Delivered on the GUI thread, and dropped if this window closed meanwhile.
+  connect(thread, &QThread::finished, this, [this, job, fileA, fileB] {
+    --comparing_;
+    if (!job->error.isEmpty()) {
+      fail(job->error);
+      emit compareFailed(job->error);
+      return;
+    }
+    say(tr("Comparing %1 and %2.").arg(fileA, fileB));
+    auto* view = new CompareView(nullptr);
+    view->setAttribute(Qt::WA_DeleteOnClose);
+    view->setWindowTitle(tr("Compare %1 and %2").arg(fileA, fileB));
+    view->setSessions(job->titles[0], job->results[0], job->titles[1], job->results[1]);
+    view->show();
+    emit compareShown(view);
+  });
+  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  ++comparing_;
+  say(tr("Analysing %1 and %2 to compare them...").arg(fileA, fileB));
+  thread->start(QThread::LowPriority);
 }
 
 } // namespace gt::ui

@@ -40,10 +40,15 @@ public:
   bool exportPatient(const QString& patientId, const QString& archive, bool pseudonymise, const QString& passphrase);
   bool importArchive(const QString& archive, const QString& passphrase);
   QWidget* showTrend(const QString& patientId);
-  QWidget* compare(const QString& fileA, const QString& fileB);
+  // Reads and analyses both sessions on a worker thread, then shows them side by side
+  // (compareShown) or says what failed in the status line (compareFailed).
+  void compare(const QString& fileA, const QString& fileB);
+  bool isComparing() const { return comparing_ > 0; }
 
 signals:
   void openRequested(const QString& sessionPath);
+  void compareShown(QWidget* view);
+  void compareFailed(const QString& message);
 
 private:
   void refreshNow();
@@ -63,6 +68,7 @@ private:
   QLabel* status_ = nullptr;
   QFileSystemWatcher* watcher_ = nullptr;
   QTimer* refreshTimer_ = nullptr;
+  int comparing_ = 0;
 };
 
 } // namespace gt::ui

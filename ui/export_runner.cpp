@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/export_runner.h"
+
+#include "core/gait/pipeline.h"
+#include "core/io/errors.h"
+#include "core/io/export/bvh.h"
+#include "core/io/export/opensim.h"
+#include "core/io/export/tables_csv.h"
+#include "core/io/files.h"
+#include "core/io/version.h"
+#include "ui/analysis_runner.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+namespace gt::ui {
+
+namespace {
+QString tr(const char* text, const char* disambiguation = nullptr, int n = -1) {
+  return QCoreApplication::translate("gt::ui::ExportRunner", text, disambiguation, n);
+}
+// A report of a long session takes a few seconds; closing the window waits that long for it.
+constexpr int kShutdownWaitMs = 10000;
+
+struct Outcome {
+  QString message;
+  bool ok = false;
+};
+
+Outcome runJob(const ExportJob& job) {
+  const std::string out = job.outPath.toStdString();
+  try {
+    switch (job.format) {
+    case ExportFormat::ReportPdf: {
+      std::shared_ptr<LoadedAnalysis> earlier;
+      if (!job.earlierPath.isEmpty()) {
+        LoadOutcome loaded = loadAndAnalyse(job.earlierPath, PipelineParams{}, nullptr);
+        if (!loaded.loaded) return {tr("The report was not written: %1").arg(loaded.error), false};
+        earlier = std::move(loaded.loaded);
+      }
+      const report::ReportSession now{job.header, job.analysis.get()};
+      report::ReportSession before;
+      if (earlier) {
+        before.header = report::headerFromMetadata(earlier->metadata, job.earlierPath.toStdString());
+        before.analysis = &earlier->result;
+      }
+      report::ReportOptions options;
+      options.paper = job.paper;
+      options.programVersion = io::programVersion();
+      const int pages = report::writeReportPdf(out, now, earlier ? &before : nullptr, options);
+      return {earlier ? tr("Wrote the report %1 (%n page(s)), compared with %2.", nullptr, pages)
+                            .arg(job.outPath, QFileInfo(job.earlierPath).fileName())
+                      : tr("Wrote the report %1 (%n page(s)).", nullptr, pages).arg(job.outPath),
+              true};
+    }
+    case ExportFormat::CsvTables: {
+      const auto written = io::writeCsvTables(*job.analysis, out);
+      return {tr("Wrote %n table(s) into %1.", nullptr, static_cast<int>(written.size())).arg(job.outPath), true};
+    }
+    case ExportFormat::OpenSimSto:
+    case ExportFormat::OpenSimMot:
+    case ExportFormat::Bvh: {
+      io::BvhSummary bvh;
+      io::writeFileOwnerOnly(out, [&](std::ostream& os) {
+        if (job.format == ExportFormat::OpenSimSto) io::writeOrientationsSto(*job.analysis, os);
+        if (job.format == ExportFormat::OpenSimMot) io::writeJointAnglesMot(*job.analysis, os);
+        if (job.format == ExportFormat::Bvh) bvh = io::writeBvh(*job.analysis, os);
+      });
+      QString message =
+          tr("Wrote %1 (%n frame(s)).", nullptr, static_cast<int>(job.analysis->poses.size())).arg(job.outPath);
+      if (bvh.heldFrames > 0) {
+        message += QLatin1Char(' ') + tr("%n frame(s) fall in gaps of the recording and hold the pose before the "
+                                         "gap, since BVH needs one frame per period.",
+                                         nullptr, static_cast<int>(bvh.heldFrames));
+      }
+      return {message, true};
+    }
+    }
+  } catch (const io::IoError& e) {
+    return {
+        tr("Could not write %1: %2. Choose a folder you may write to.").arg(job.outPath, QString::fromUtf8(e.what())),
+        false};
+  } catch (const AnalysisError& e) {
+    return {tr("Could not export: %1.").arg(QString::fromStdString(e.message)), false};
+  } catch (const std::exception& e) {
+    return {tr("Could not write %1: %2.").arg(job.outPath, QString::fromUtf8(e.what())), false};
+  }
+  return {tr("Could not write %1: unknown export format.").arg(job.outPath), false};
+}
+} // namespace
+
+ExportRunner::ExportRunner(QObject* parent) : QObject(parent) {}
+
+ExportRunner::~ExportRunner() {
+  // A file half written is worse than a short wait on closing.
+  for (const QPointer<QThread>& t : threads_) {
+    if (t) t->wait(QDeadlineTimer(kShutdownWaitMs));
+  }
+}
+
+void ExportRunner::start(ExportJob job) {
+  auto outcome = std::make_shared<Outcome>();
+  QThread* thread = QThread::create([job, outcome] { *outcome = runJob(job); });
+  const QString path = job.outPath;
+  // Delivered on this object's thread; dropped if the runner is gone by then.
+  connect(thread, &QThread::finished, this, [this, outcome, path] {
+    --running_;
+    if (outcome->ok) {
+      emit finished(path, outcome->message);
+    } else {
+      emit failed(path, outcome->message);
+    }
+  });
+  connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  threads_.removeAll(nullptr);
+  threads_.append(thread);
+  ++running_;
+  thread->start(QThread::LowPriority);
+}
+
+} // namespace gt::ui
