@@ -416,6 +416,12 @@ private slots:
     QVERIFY(view);
     QVERIFY(!std::isnan(view->pane(0).cursorTimeS()));
     QVERIFY(!std::isnan(view->pane(1).cursorTimeS()));
+    // Pictures for the user guide (neither window holds a 3D view, so grab() draws all of it).
+    library->resize(1000, 360);
+    view->resize(1100, 620);
+    view->setCyclePercent(15);
+    QVERIFY(library->grab().save(test::screenshotPath(QStringLiteral("library.png"))));
+    QVERIFY(view->grab().save(test::screenshotPath(QStringLiteral("compare.png"))));
     view->close();
 
     QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
