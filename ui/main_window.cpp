@@ -150,6 +150,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(model_, &SessionModel::reset, this, [this, exportable] {
     setWindowTitle(model_->title().isEmpty() ? tr("GaitTracker") : tr("%1 - GaitTracker").arg(model_->title()));
     exportable();
+    // Live sessions too: a window opened without a file would keep Qt's narrow default docks.
+    sizeDocksToContent();
   });
   exportable();
   defaultState_ = saveState(kLayoutVersion);
@@ -201,11 +203,11 @@ void MainWindow::buildMenus() {
                                       [this] { chooseExport(ExportFormat::ReportPdf, true); });
   QMenu* dataMenu = file->addMenu(tr("Export &data"));
   QAction* csv = dataMenu->addAction(tr("&CSV tables (strides, events, summary, kinematics, cycles)..."), this,
-                                 [this] { chooseExport(ExportFormat::CsvTables, false); });
+                                     [this] { chooseExport(ExportFormat::CsvTables, false); });
   QAction* sto = dataMenu->addAction(tr("OpenSim &orientations (.sto)..."), this,
-                                 [this] { chooseExport(ExportFormat::OpenSimSto, false); });
+                                     [this] { chooseExport(ExportFormat::OpenSimSto, false); });
   QAction* mot = dataMenu->addAction(tr("OpenSim &joint angles (.mot)..."), this,
-                                 [this] { chooseExport(ExportFormat::OpenSimMot, false); });
+                                     [this] { chooseExport(ExportFormat::OpenSimMot, false); });
   QAction* bvh =
       dataMenu->addAction(tr("&BVH skeleton (.bvh)..."), this, [this] { chooseExport(ExportFormat::Bvh, false); });
   exportActions_ = {report, compared, csv, sto, mot, bvh};
@@ -292,7 +294,6 @@ void MainWindow::onLoaded(const std::shared_ptr<LoadedAnalysis>& loaded) {
     messages_->hide();
   }
   QSettings().setValue(QStringLiteral("files/lastDirectory"), QFileInfo(loaded->path).absolutePath());
-  sizeDocksToContent();
   emit sessionLoaded(loaded->path);
 }
 

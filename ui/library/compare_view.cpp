@@ -73,6 +73,9 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, 100);
   label_ = new QLabel(this);
+  // As wide as its widest reading, so that the slider does not jump as the figure grows.
+  label_->setMinimumWidth(label_->fontMetrics().horizontalAdvance(tr("%1 %").arg(100)));
+  label_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   auto* bottom = new QHBoxLayout;
   bottom->addWidget(new QLabel(tr("Gait cycle"), this));
   bottom->addWidget(slider_, 1);
