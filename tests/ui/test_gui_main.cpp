@@ -125,13 +125,17 @@ private slots:
     QCOMPARE(w_->strides()->view()->model()->rowCount(), static_cast<int>(model_->result().strides.size()));
     QVERIFY(w_->parameters()->table()->rowCount() > 10);
     QVERIFY(w_->windowTitle().contains(QStringLiteral("demo-normal.csv")));
+    // The plots refill on the next turn of the event loop after the model changed (coalesced).
     for (ChartPane* pane : w_->plots()->panes()) {
-      int points = 0;
-      for (QAbstractSeries* s : pane->chart()->series()) {
-        if (auto* line = qobject_cast<QLineSeries*>(s)) points += static_cast<int>(line->count());
-        if (auto* area = qobject_cast<QAreaSeries*>(s)) points += static_cast<int>(area->upperSeries()->count());
-      }
-      QVERIFY2(points > 0, qPrintable(pane->title()));
+      const auto points = [pane] {
+        int n = 0;
+        for (QAbstractSeries* s : pane->chart()->series()) {
+          if (auto* line = qobject_cast<QLineSeries*>(s)) n += static_cast<int>(line->count());
+          if (auto* area = qobject_cast<QAreaSeries*>(s)) n += static_cast<int>(area->upperSeries()->count());
+        }
+        return n;
+      };
+      QTRY_VERIFY2_WITH_TIMEOUT(points() > 0, qPrintable(pane->title()), 10000);
     }
     // The swing ratio's trend names its normal value (core/clinical's wording).
     const QString swingTitle = w_->trends()->panes().back()->title();
