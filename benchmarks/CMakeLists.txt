@@ -18,3 +18,7 @@ if(GT_BUILD_GUI)
   target_link_libraries(gui_perf PRIVATE gt_ui gt_emulator gt_sim gt_warnings)
   add_dependencies(gui_perf gaittracker)
 endif()
+
+# The core analysis: a six-minute walk, the orientation update per sample, an hour's peak memory.
+add_executable(gait_speed gait_speed.cpp)
+target_link_libraries(gait_speed PRIVATE gt_gait gt_sim benchmark::benchmark gt_warnings)

@@ -12,11 +12,6 @@ namespace {
 constexpr double kPaperRateHz = 100.0;
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 
-// Removes the rotation about the vertical from q (q = swing * twist about Z): the tilt
-// correction must not move the heading, which only the gyroscope knows.
-Eigen::Quaterniond withoutTwistAboutZ(const Eigen::Quaterniond& q) {
-  return (q * quatAboutZ(-twistAngleRad(q, kUp))).normalized();
-}
 } // namespace
 
 Eigen::Quaterniond attitudeFromGravity(const Eigen::Vector3d& accSensorMs2) {
@@ -47,10 +42,16 @@ void OrientationFilter::reset(const Eigen::Vector3d& gravitySensorMs2, const Eig
   // The inertial-frame low-pass starts settled on gravity, as the standing period measured it.
   const double cutoffHz = std::sqrt(2.0) / (2.0 * kPi * std::max(p_.tiltTauS, 1e-3));
   const Eigen::Vector3d gravityRef = q_ * gravitySensorMs2;
-  for (int i = 0; i < 3; ++i) {
-    accInertialLp_[static_cast<std::size_t>(i)] = Biquad::butterworthLowPass(cutoffHz, rateHz_);
-    accInertialLp_[static_cast<std::size_t>(i)].settle(gravityRef[i]);
+  const double fastCutoffHz = std::sqrt(2.0) / (2.0 * kPi * std::max(p_.turnTiltTauS, 1e-3));
+  for (std::size_t i = 0; i < 3; ++i) {
+    accInertialLp_[i] = Biquad::butterworthLowPass(cutoffHz, rateHz_);
+    accInertialLp_[i].settle(gravityRef[static_cast<Eigen::Index>(i)]);
+    accInertialFastLp_[i] = Biquad::butterworthLowPass(fastCutoffHz, rateHz_);
+    accInertialFastLp_[i].settle(gravityRef[static_cast<Eigen::Index>(i)]);
   }
+  yawRateLpRadS_ = 0.0;
+  sinceTurnS_ = 1e9;
+  fastShare_ = 0.0;
   accSensorLp_ = gravitySensorMs2;
   restS_ = 0.0;
   atRest_ = false;
@@ -126,21 +127,47 @@ void OrientationFilter::updateInertialTilt(const Eigen::Vector3d& gyr, const Eig
   const Eigen::Vector3d accI = qGyr_ * acc;
   Eigen::Vector3d accILp;
   for (int i = 0; i < 3; ++i) accILp[i] = accInertialLp_[static_cast<std::size_t>(i)].step(accI[i]);
+  if (p_.turnRateRadS > 0.0) {
+    Eigen::Vector3d accIFast;
+    for (int i = 0; i < 3; ++i) accIFast[i] = accInertialFastLp_[static_cast<std::size_t>(i)].step(accI[i]);
+    // The heading's rate: the rate about the (near-vertical) z of the gyro frame, smoothed over
+    // a step so that a swinging leg's brief twists do not count as a turn.
+    yawRateLpRadS_ += std::min(1.0, dtS / 0.5) * ((qGyr_ * gyr).z() - yawRateLpRadS_);
+    sinceTurnS_ = std::abs(yawRateLpRadS_) > p_.turnRateRadS ? 0.0 : sinceTurnS_ + dtS;
+    if (sinceTurnS_ < p_.turnRecoveryS) {
+      fastShare_ = std::min(1.0, fastShare_ + dtS / 0.3); // eased in: the two differ a little
+    } else if (fastShare_ > 0.0) {
+      // Recovered: the slow low-pass restarts from where the blend stands, so nothing jumps.
+      const Eigen::Vector3d blended = (1.0 - fastShare_) * accILp + fastShare_ * accIFast;
+      for (int i = 0; i < 3; ++i) accInertialLp_[static_cast<std::size_t>(i)].settle(blended[i]);
+      accILp = blended;
+      fastShare_ = 0.0;
+    }
+    if (fastShare_ > 0.0) accILp = (1.0 - fastShare_) * accILp + fastShare_ * accIFast;
+  }
   const Eigen::Vector3d accE = qTilt_ * accILp;
-  if (accE.norm() > 1e-6) {
-    // Bring the filtered gravity to vertical. The low-pass sets the time constant, so the
-    // correction is applied whole (it is tiny per sample).
-    const Eigen::Quaterniond correction = quatFromTwoVectors(accE.normalized(), kUp);
-    qTilt_ = withoutTwistAboutZ(correction * qTilt_);
+  const double accNorm = accE.norm();
+  if (accNorm > 1e-6) {
+    // Bring the filtered gravity n to vertical. The low-pass sets the time constant, so the
+    // correction is applied whole (it is tiny per sample). The rotation taking n to Z about
+    // n x Z, in closed form: (c, n_y / 2c, -n_x / 2c, 0) with c = cos(angle / 2).
+    const Eigen::Vector3d n = accE / accNorm;
+    const double c = std::sqrt(std::max(1e-12, 0.5 * (1.0 + n.z())));
+    const Eigen::Quaterniond correction(c, n.y() / (2.0 * c), -n.x() / (2.0 * c), 0.0);
+    qTilt_ = correction * qTilt_;
+    // Products of tilts carry a second-order turn about Z; the heading is the gyroscope's alone.
+    qTilt_.z() = 0.0;
+    qTilt_.normalize();
     if (p_.estimateBiasInMotion && !atRest_) {
       // A residual gyroscope bias makes the frame drift; the correction undoes that drift. Its
       // rate, seen in the sensor frame, estimates the bias (the vertical part is unobservable).
-      const Eigen::Vector3d correctionE = rotationVectorFromQuat(correction);
+      const Eigen::Vector3d correctionE = 2.0 * correction.vec(); // small angle
       const Eigen::Quaterniond sensorToE = qTilt_ * qGyr_;
       const Eigen::Vector3d biasError = -(sensorToE.conjugate() * correctionE) / dtS;
       bias_ += biasError * (dtS / p_.biasTauS);
       const Eigen::Vector3d change = bias_ - biasStanding_;
-      if (change.norm() > p_.maxBiasChangeRadS) bias_ = biasStanding_ + change * (p_.maxBiasChangeRadS / change.norm());
+      const double changeNorm = change.norm();
+      if (changeNorm > p_.maxBiasChangeRadS) bias_ = biasStanding_ + change * (p_.maxBiasChangeRadS / changeNorm);
     }
   }
   q_ = (qTilt_ * qGyr_).normalized();

@@ -10,9 +10,18 @@
 #include "core/gait/skeleton.h"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace gt {
+
+// A stride's direction as the shank's own integration measured it, for refining the alignment.
+struct StrideDirection {
+  Side side = Side::Left;
+  double midPos = 0.0;     // fractional frame position of the stride's middle
+  double headingRad = 0.0; // counter-clockwise from +Y
+  bool straight = false;   // no turn and not at the start or end of a bout
+};
 
 struct GaitInput {
   const SkeletonInput* skeleton = nullptr;
@@ -23,6 +32,10 @@ struct GaitInput {
   const std::vector<bool>* gapBefore = nullptr; // samples missing just before the frame
   const SensorFaults* faults = nullptr;
   const std::vector<Turn>* turns = nullptr;
+  std::vector<StrideDirection>* strideDirections = nullptr; // filled when given
+  // Each shank sensor's lever arm (sensor frame, m), by Side: estimated and stored when empty,
+  // reused when set. It does not depend on the heading, so a second pass can take the first's.
+  std::array<std::optional<Eigen::Vector3d>, 2>* shankLeverArmsM = nullptr;
 };
 
 // Fills events, strides, limb lengths, hip width, poses, summaries, distance, speed, cadence

@@ -30,6 +30,12 @@ struct SpatialParams {
   // Mid-stance, where the foot is flat and the ankle still, as fractions of the stance time.
   double flatBeginFraction = 0.15;
   double flatEndFraction = 0.45;
+  // Where in the stance the foot is flat depends on the person and the speed: the window of the
+  // same length is moved, within this range of the stance, to where the ankle (the sensor less
+  // the lever arm) accelerates least. false: the fixed fractions above, as the paper.
+  bool adaptiveFlatWindow = true;
+  double flatSearchBeginFraction = 0.05;
+  double flatSearchEndFraction = 0.70;
   // Eq. 16 is nearly collinear at a steady speed: a weak population prior on the thigh/shank
   // ratio keeps it identifiable (Winter's anthropometry: thigh 0.245 H, shank 0.246 H).
   double priorThighShankRatio = 1.0;
@@ -42,7 +48,10 @@ struct SpatialParams {
   double populationShankM = 0.42;
   double populationHipWidthM = 0.18; // hip joint centre distance, adult population value
   double ankleHeightM = 0.08;        // ankle joint centre above the ground, population value
-  double driftFlagMs = 0.3;          // a zero-velocity correction above this flags the stride
+  // A stride's drift correction (m/s over the stride) flags it above max(driftFlagMs, median +
+  // driftFlagMads robust sd) of its leg's strides: outliers against the recording's own level.
+  double driftFlagMs = 0.3;
+  double driftFlagMads = 3.5;
 };
 
 // One stance of one foot, in fractional frame positions, with the mid-stance window whose
@@ -57,11 +66,20 @@ struct Stance {
 };
 Stance makeStance(Side side, double footStrikePos, double toeOffPos, const SpatialParams& params);
 
-// A shank sensor's motion in the global frame, per frame.
+// A sensor's motion in the global frame, per frame. Stored as float: an hour of four sensors
+// must fit in memory (the analysis keeps under 300 MB), and float carries far more precision
+// than the sensors have.
 struct SegmentMotion {
-  const std::vector<Eigen::Quaterniond>* sensorToGlobal = nullptr;
-  const std::vector<Eigen::Vector3d>* gyrGlobalRadS = nullptr;
-  const std::vector<Eigen::Vector3d>* accLinGlobalMs2 = nullptr; // gravity removed
+  const std::vector<Eigen::Quaternionf>* fromStanding = nullptr; // rotation from the standing pose
+  Eigen::Quaterniond standingSensorToGlobal = Eigen::Quaterniond::Identity();
+  const std::vector<Eigen::Vector3f>* gyrGlobalRadS = nullptr;
+  const std::vector<Eigen::Vector3f>* accLinGlobalMs2 = nullptr; // gravity removed
+  Eigen::Quaterniond sensorToGlobal(std::size_t k) const {
+    return (*fromStanding)[k].cast<double>() * standingSensorToGlobal;
+  }
+  Eigen::Vector3d gyr(std::size_t k) const { return (*gyrGlobalRadS)[k].cast<double>(); }
+  Eigen::Vector3d acc(std::size_t k) const { return (*accLinGlobalMs2)[k].cast<double>(); }
+  std::size_t size() const { return fromStanding ? fromStanding->size() : 0; }
 };
 
 // The vector from the ankle to the sensor, in the sensor frame, from the mid-stance samples of
@@ -70,6 +88,12 @@ struct SegmentMotion {
 // `prior` (the unobservable component along the rotation axis stays at the prior).
 Eigen::Vector3d estimateLeverArm(const SegmentMotion& motion, const std::vector<Stance>& stances, double rateHz,
                                  const Eigen::Vector3d& prior);
+
+// Moves each stance's flat window (keeping its length) to where, within the search range of
+// SpatialParams, the ankle's acceleration alpha x r + omega x (omega x r) taken off the sensor's
+// is smallest: there the ankle is stillest. Stances from standing are left alone.
+void placeFlatWindows(const SegmentMotion& motion, std::vector<Stance>& stances, const Eigen::Vector3d& leverArmSensorM,
+                      double rateHz, const SpatialParams& params);
 
 // Eq. 13-15 between two stances of the same foot: the sensor's acceleration integrated from one
 // mid-stance to the next, with the velocity error taken as a constant acceleration offset fitted
