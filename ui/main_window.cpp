@@ -1,0 +1,479 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/main_window.h"
+
+#include "core/io/version.h"
+#include "ui/analysis_runner.h"
+#include "ui/app_paths.h"
+#include "ui/export_runner.h"
+#include "ui/library/library_window.h"
+#include "ui/live_panel.h"
+#include "ui/message_bar.h"
+#include "ui/parameter_panel.h"
+#include "ui/patient_panel.h"
+#include "ui/playback_controller.h"
+#include "ui/plots_view.h"
+#include "ui/screenshot.h"
+#include "ui/session_model.h"
+#include "ui/skeleton_view.h"
+#include "ui/stride_table.h"
+#include "ui/timeline.h"
+#include "ui/transport_bar.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace gt::ui {
+
+namespace {
+constexpr int kLayoutVersion = 1;
+}
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), model_(new SessionModel(this)), playback_(new PlaybackController(model_, this)),
+      runner_(new AnalysisRunner(this)), exporter_(new ExportRunner(this)) {
+  setWindowTitle(tr("GaitTracker"));
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+
+  messages_ = new MessageBar(this);
+  skeleton_ = new SkeletonView(model_, playback_, this);
+  auto* centre = new QWidget(this);
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centreLayout->setSpacing(0);
+  centreLayout->addWidget(messages_);
+  centreLayout->addWidget(skeleton_, 1);
+  setCentralWidget(centre);
+
+  plots_ = new PlotsView(model_, playback_, this);
+  trends_ = new TrendsView(model_, playback_, this);
+  strides_ = new StrideTable(model_, playback_, this);
+  parameters_ = new ParameterPanel(model_, this);
+  patient_ = new PatientPanel(model_, this);
+  connect(patient_, &PatientPanel::reanalyseRequested, this, [this] {
+    if (!model_->sourcePath().isEmpty()) openFile(model_->sourcePath());
+  });
+  plotsDock_ = addDock(plots_, tr("Angles and phases"), QStringLiteral("plots"), Qt::RightDockWidgetArea);
+  paramsDock_ = addDock(parameters_, tr("Parameters"), QStringLiteral("parameters"), Qt::LeftDockWidgetArea);
+  QDockWidget* paramsDock = paramsDock_;
+  QDockWidget* patientDock = addDock(patient_, tr("Patient"), QStringLiteral("patient"), Qt::LeftDockWidgetArea);
+  live_ = new LivePanel(model_, playback_, this);
+  liveDock_ = addDock(live_, tr("Kit"), QStringLiteral("kit"), Qt::LeftDockWidgetArea);
+  connect(live_, &LivePanel::errorOccurred, this,
+          [this](const QString& m) { messages_->show(MessageBar::Kind::Error, m); });
+  connect(live_, &LivePanel::recordingFinished, this, &MainWindow::openFile);
+  QDockWidget* stridesDock = addDock(strides_, tr("Strides"), QStringLiteral("strides"), Qt::BottomDockWidgetArea);
+  QDockWidget* trendsDock = addDock(trends_, tr("Stride trends"), QStringLiteral("trends"), Qt::BottomDockWidgetArea);
+  tabifyDockWidget(paramsDock, patientDock);
+  tabifyDockWidget(patientDock, liveDock_);
+  paramsDock->raise();
+  splitDockWidget(stridesDock, trendsDock, Qt::Horizontal);
+  resizeDocks({stridesDock}, {200}, Qt::Vertical);
+
+  transport_ = new TransportBar(model_, playback_, this);
+  auto* bar = new QToolBar(tr("Playback"), this);
+  bar->setObjectName(QStringLiteral("playback"));
+  bar->setMovable(true);
+  bar->addWidget(transport_);
+  addToolBar(Qt::BottomToolBarArea, bar);
+
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  progress_->setMaximumWidth(220);
+  progress_->setAccessibleName(tr("Analysis progress"));
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(tr("Stop analysing this file (Escape)"));
+  cancel_->setShortcut(Qt::Key_Escape);
+  status_ = new QLabel(this);
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  progress_->hide();
+  cancel_->hide();
+  connect(cancel_, &QToolButton::clicked, runner_, &AnalysisRunner::cancel);
+  connect(runner_, &AnalysisRunner::progress, this, [this](double f, const QString& stage) {
+    progress_->setValue(static_cast<int>(f * 100.0));
+    progress_->setFormat(tr("%1: %p%").arg(stage));
+  });
+  auto idle = [this] {
+    progress_->hide();
+    cancel_->hide();
+  };
+  connect(runner_, &AnalysisRunner::finished, this, [this, idle](const std::shared_ptr<LoadedAnalysis>& loaded) {
+    idle();
+    onLoaded(loaded);
+  });
+  connect(runner_, &AnalysisRunner::failed, this, [this, idle](const QString& path, const QString& message) {
+    idle();
+    status_->setText(model_->title());
+    messages_->show(MessageBar::Kind::Error, message);
+    emit loadFailed(path, message);
+  });
+  connect(runner_, &AnalysisRunner::cancelled, this, [this, idle](const QString&) {
+    idle();
+    status_->setText(
+        tr("Analysis cancelled; %1 is still shown.").arg(model_->title().isEmpty() ? tr("nothing") : model_->title()));
+  });
+  connect(exporter_, &ExportRunner::finished, this, [this](const QString&, const QString& message) {
+    status_->setText(message);
+    messages_->show(MessageBar::Kind::Notice, message);
+  });
+  connect(exporter_, &ExportRunner::failed, this, [this](const QString&, const QString& message) {
+    status_->setText(model_->title());
+    messages_->show(MessageBar::Kind::Error, message);
+  });
+
+  buildMenus();
+  auto exportable = [this] {
+    const bool on = model_->mode() == SessionModel::Mode::File && model_->hasPoses();
+    for (QAction* a : exportActions_) a->setEnabled(on);
+  };
+  connect(model_, &SessionModel::reset, this, [this, exportable] {
+    setWindowTitle(model_->title().isEmpty() ? tr("GaitTracker") : tr("%1 - GaitTracker").arg(model_->title()));
+    exportable();
+    // Live sessions too: a window opened without a file would keep Qt's narrow default docks.
+    sizeDocksToContent();
+  });
+  exportable();
+  defaultState_ = saveState(kLayoutVersion);
+  restoreLayout();
+}
+
+MainWindow::~MainWindow() = default;
+
+QDockWidget* MainWindow::addDock(QWidget* widget, const QString& title, const QString& objectName,
+                                 Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, this);
+  dock->setObjectName(objectName);
+  dock->setWidget(widget);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  addDockWidget(area, dock);
+  docks_.append(dock);
+  return dock;
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open..."), this, &MainWindow::chooseFile);
+  open->setShortcut(QKeySequence::Open);
+  QAction* demo = file->addAction(tr("Open the &demo"), this, [this] {
+    const QString path = bundledDemoPath(QStringLiteral("demo-normal.csv"));
+    if (path.isEmpty()) {
+      messages_->show(MessageBar::Kind::Error,
+                      tr("The demo recording is not installed. Reinstall GaitTracker, or open a recording with "
+                         "File > Open."));
+      return;
+    }
+    openFile(path);
+  });
+  demo->setEnabled(true);
+  QAction* kit = file->addAction(tr("Connect to the &kit..."), this, [this] {
+    liveDock_->show();
+    liveDock_->raise();
+    live_->setFocus();
+  });
+  kit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+  QAction* library = file->addAction(tr("Session &library..."), this, &MainWindow::showLibrary);
+  library->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+  file->addSeparator();
+  QAction* report =
+      file->addAction(tr("Export &report (PDF)..."), this, [this] { chooseExport(ExportFormat::ReportPdf, false); });
+  report->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  QAction* compared = file->addAction(tr("Export report &compared with an earlier session..."), this,
+                                      [this] { chooseExport(ExportFormat::ReportPdf, true); });
+  QMenu* dataMenu = file->addMenu(tr("Export &data"));
+  QAction* csv = dataMenu->addAction(tr("&CSV tables (strides, events, summary, kinematics, cycles)..."), this,
+                                     [this] { chooseExport(ExportFormat::CsvTables, false); });
+  QAction* sto = dataMenu->addAction(tr("OpenSim &orientations (.sto)..."), this,
+                                     [this] { chooseExport(ExportFormat::OpenSimSto, false); });
+  QAction* mot = dataMenu->addAction(tr("OpenSim &joint angles (.mot)..."), this,
+                                     [this] { chooseExport(ExportFormat::OpenSimMot, false); });
+  QAction* bvh =
+      dataMenu->addAction(tr("&BVH skeleton (.bvh)..."), this, [this] { chooseExport(ExportFormat::Bvh, false); });
+  exportActions_ = {report, compared, csv, sto, mot, bvh};
+  file->addSeparator();
+  QAction* shot = file->addAction(tr("Save &screenshot..."), this, &MainWindow::saveScreenshot);
+  shot->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* play = menuBar()->addMenu(tr("&Playback"));
+  const PlaybackActions& a = transport_->actions();
+  play->addActions({a.playPause, a.slower, a.faster});
+  play->addSeparator();
+  play->addActions({a.stepBack, a.stepForward, a.strideBack, a.strideForward, a.toStart, a.toEnd, a.goToTime});
+  play->addSeparator();
+  play->addActions({a.addMarker, a.previousMarker, a.nextMarker});
+  play->addSeparator();
+  play->addActions({a.zoomIn, a.zoomOut, a.zoomReset});
+  play->addSeparator();
+  play->addAction(a.jumpToLive);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  const struct {
+    SkeletonView::Camera camera;
+    QString text;
+    Qt::Key key;
+  } cams[] = {{SkeletonView::Camera::Sagittal, tr("&Side camera"), Qt::Key_1},
+              {SkeletonView::Camera::Frontal, tr("&Front camera"), Qt::Key_2},
+              {SkeletonView::Camera::Top, tr("&Top camera"), Qt::Key_3},
+              {SkeletonView::Camera::Follow, tr("F&ollow camera"), Qt::Key_4}};
+  for (const auto& c : cams) {
+    QAction* act = view->addAction(c.text, this, [this, cam = c.camera] { skeleton_->setCamera(cam); });
+    act->setShortcut(c.key);
+  }
+  view->addSeparator();
+  for (QDockWidget* d : docks_) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  view->addAction(tr("&Reset layout"), this, &MainWindow::resetLayout);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
+  keys->setShortcut(QKeySequence::HelpContents);
+  help->addAction(tr("&About GaitTracker"), this, [this] {
+    QMessageBox::about(this, tr("About GaitTracker"),
+                       tr("<p><b>%1</b></p><p>Gait analysis from four IMUs on the thighs and shanks, after Xie et al., "
+                          "GaitTracker, ACM Trans. Sensor Networks 18(2), 2022.</p><p>Licence: GPL-3.0-or-later.</p>")
+                           .arg(QString::fromLatin1(io::programVersion()).toHtmlEscaped()));
+  });
+}
+
+void MainWindow::openFile(const QString& path) {
+  if (live_->isConnected()) live_->disconnectKit(); // a file replaces the live view
+  status_->setText(tr("Analysing %1...").arg(QFileInfo(path).fileName()));
+  progress_->setValue(0);
+  progress_->setFormat(tr("reading: %p%"));
+  progress_->show();
+  cancel_->show();
+  PipelineParams params;
+  // Measurements typed for this file apply when it is analysed again; a new file starts afresh.
+  if (path == model_->sourcePath()) params.subject = subjectInfo(model_->patient());
+  runner_->start(path, params);
+}
+
+bool MainWindow::isLoading() const { return runner_->isRunning(); }
+
+void MainWindow::onLoaded(const std::shared_ptr<LoadedAnalysis>& loaded) {
+  model_->setAnalysis(std::move(loaded->result), loaded->path, loaded->metadata);
+  if (!loaded->markers.empty()) {
+    std::vector<Marker> markers;
+    for (const auto& [t, label] : loaded->markers) markers.push_back(Marker{t, label});
+    model_->setMarkers(std::move(markers));
+  }
+  const AnalysisResult& r = model_->result();
+  status_->setText(tr("%1: %2 s, %3 strides")
+                       .arg(model_->title())
+                       .arg(model_->endS() - model_->startS(), 0, 'f', 1)
+                       .arg(r.strides.size()));
+  if (r.poses.empty()) {
+    messages_->show(MessageBar::Kind::Error,
+                    tr("%1 holds no walk that could be analysed. Record again: stand still for 5 s, then walk.")
+                        .arg(model_->title()));
+  } else {
+    messages_->hide();
+  }
+  QSettings().setValue(QStringLiteral("files/lastDirectory"), QFileInfo(loaded->path).absolutePath());
+  emit sessionLoaded(loaded->path);
+}
+
+void MainWindow::chooseFile() {
+  const QString dir = QSettings().value(QStringLiteral("files/lastDirectory")).toString();
+  auto* dialog =
+      new QFileDialog(this, tr("Open a recording"), dir, tr("Recordings and sessions (*.csv *.gts);;All files (*)"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setFileMode(QFileDialog::ExistingFile);
+  connect(dialog, &QFileDialog::fileSelected, this, &MainWindow::openFile);
+  dialog->open();
+}
+
+bool MainWindow::exportTo(ExportFormat format, const QString& path, const QString& earlierPath) {
+  if (model_->mode() != SessionModel::Mode::File || !model_->hasPoses()) {
+    messages_->show(MessageBar::Kind::Error,
+                    model_->isLive() ? tr("Stop the recording first: the session opens for export when it stops.")
+                                     : tr("Open a recording first: there is no analysed walk to export."));
+    return false;
+  }
+  if (QFileInfo(path) == QFileInfo(model_->sourcePath()) ||
+      (!earlierPath.isEmpty() && QFileInfo(path) == QFileInfo(earlierPath))) {
+    messages_->show(MessageBar::Kind::Error, tr("Choose another file to export to: %1 is a recording.").arg(path));
+    return false;
+  }
+  ExportJob job;
+  job.format = format;
+  job.outPath = path;
+  // The worker's own copy: the views may open another file while it writes.
+  job.analysis = std::make_shared<const AnalysisResult>(model_->result());
+  job.header = report::headerFromMetadata(model_->metadata(), model_->sourcePath().toStdString());
+  job.earlierPath = earlierPath;
+  if (QLocale().measurementSystem() == QLocale::ImperialUSSystem) job.paper = report::Paper::Letter;
+  status_->setText(tr("Writing %1...").arg(QFileInfo(path).fileName()));
+  exporter_->start(std::move(job));
+  return true;
+}
+
+void MainWindow::chooseExport(ExportFormat format, bool compare) {
+  const QString dir = QSettings().value(QStringLiteral("files/exportDirectory")).toString();
+  const QString base = QFileInfo(model_->sourcePath()).completeBaseName();
+  auto save = [this, format, dir, base](const QString& earlier) {
+    struct Kind {
+      QString title, filter, suffix;
+    };
+    const Kind kinds[] = {{tr("Export the report"), tr("PDF documents (*.pdf)"), QStringLiteral("pdf")},
+                          {tr("Export CSV tables into a folder"), QString(), QString()},
+                          {tr("Export OpenSim orientations"), tr("OpenSim tables (*.sto)"), QStringLiteral("sto")},
+                          {tr("Export OpenSim joint angles"), tr("OpenSim motions (*.mot)"), QStringLiteral("mot")},
+                          {tr("Export the skeleton as BVH"), tr("BVH motions (*.bvh)"), QStringLiteral("bvh")}};
+    const Kind& k = kinds[static_cast<int>(format)];
+    auto* dialog = new QFileDialog(this, k.title, dir);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    if (format == ExportFormat::CsvTables) {
+      dialog->setFileMode(QFileDialog::Directory);
+      dialog->setOption(QFileDialog::ShowDirsOnly);
+    } else {
+      dialog->setAcceptMode(QFileDialog::AcceptSave);
+      dialog->setNameFilter(k.filter);
+      dialog->setDefaultSuffix(k.suffix);
+      dialog->selectFile(base + QLatin1Char('.') + k.suffix);
+    }
+    connect(dialog, &QFileDialog::fileSelected, this, [this, format, earlier](const QString& path) {
+      QSettings().setValue(QStringLiteral("files/exportDirectory"), QFileInfo(path).absolutePath());
+      exportTo(format, path, earlier);
+    });
+    dialog->open();
+  };
+  if (!compare) return save(QString());
+  auto* dialog = new QFileDialog(this, tr("Choose the earlier session to compare with"),
+                                 QSettings().value(QStringLiteral("files/lastDirectory")).toString(),
+                                 tr("Recordings and sessions (*.csv *.gts);;All files (*)"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setFileMode(QFileDialog::ExistingFile);
+  connect(dialog, &QFileDialog::fileSelected, this, save);
+  dialog->open();
+}
+
+LibraryWindow* MainWindow::showLibrary() {
+  if (!library_) {
+    const QString folder = live_->sessionFolder();
+    if (!QDir(folder).exists() && QDir().mkpath(folder)) {
+      // Patient data: the folder is the owner's alone, like the session files in it.
+      QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    }
+    library_ = new LibraryWindow(folder, this);
+    library_->setWindowFlag(Qt::Window);
+    library_->setAttribute(Qt::WA_DeleteOnClose);
+    library_->resize(900, 500);
+    connect(library_, &LibraryWindow::openRequested, this, [this](const QString& path) {
+      openFile(path);
+      raise();
+      activateWindow();
+    });
+  }
+  library_->show();
+  library_->raise();
+  library_->activateWindow();
+  return library_;
+}
+
+void MainWindow::grabWindow(std::function<void(const QImage&)> done) {
+  grabWithScene(this, skeleton_, std::move(done));
+}
+
+void MainWindow::saveScreenshot() {
+  grabWindow([this](const QImage& shot) {
+    auto* dialog = new QFileDialog(this, tr("Save screenshot"), QString(), tr("PNG images (*.png)"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setAcceptMode(QFileDialog::AcceptSave);
+    dialog->setDefaultSuffix(QStringLiteral("png"));
+    connect(dialog, &QFileDialog::fileSelected, this, [this, shot](const QString& path) {
+      if (!shot.save(path, "PNG")) {
+        messages_->show(MessageBar::Kind::Error,
+                        tr("The screenshot could not be saved to %1. Choose a folder you may write to.").arg(path));
+      }
+    });
+    dialog->open();
+  });
+}
+
+void MainWindow::showShortcuts() {
+  QString html = QStringLiteral("<table cellspacing=\"4\">");
+  auto row = [&html](const QString& what, const QString& keys) {
+    html += QStringLiteral("<tr><td>%1</td><td><b>%2</b></td></tr>").arg(what.toHtmlEscaped(), keys.toHtmlEscaped());
+  };
+  for (QAction* a : transport_->actions().all()) {
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText);
+    row(QString(a->text()).remove(QLatin1Char('&')), keys.join(tr(" or ")));
+  }
+  row(tr("Scrub"), tr("drag on the timeline or a plot"));
+  row(tr("Zoom to a range"), tr("Shift+drag on the timeline or a plot"));
+  row(tr("Orbit, pan, zoom the 3D view"), tr("right drag, left drag, wheel"));
+  row(tr("Cameras"), tr("1 side, 2 front, 3 top, 4 follow"));
+  html += QStringLiteral("</table>");
+  auto* box = new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"), html, QMessageBox::Close, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::restoreLayout() {
+  QSettings s;
+  restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+  layoutFromSettings_ = restoreState(s.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
+}
+
+void MainWindow::resetLayout() {
+  restoreState(defaultState_, kLayoutVersion);
+  for (QDockWidget* d : docks_) d->show();
+  layoutFromSettings_ = false;
+  sizeDocksToContent();
+}
+
+void MainWindow::sizeDocksToContent() {
+  // The parameters as wide as their columns where the window allows; the plots a third of it.
+  if (layoutFromSettings_) return;
+  const int w = width();
+  resizeDocks({paramsDock_, plotsDock_}, {std::min(parameters_->contentWidth(), w * 36 / 100), w * 31 / 100},
+              Qt::Horizontal);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  QSettings s;
+  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  s.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
+  runner_->cancel();
+  live_->disconnectKit();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls() && event->mimeData()->urls().size() == 1 &&
+      event->mimeData()->urls().front().isLocalFile())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (urls.size() == 1 && urls.front().isLocalFile()) openFile(urls.front().toLocalFile());
+}
+
+} // namespace gt::ui

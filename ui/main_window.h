@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The main window only assembles the views around the one model and the one playhead, and
+// wires the menus. Its layout (which docks where) is saved with QSettings.
+#pragma once
+
+#include <QMainWindow>
+#include <QPointer>
+
+#include <functional>
+#include <memory>
+
+class QDockWidget;
+class QLabel;
+class QProgressBar;
+class QToolButton;
+
+namespace gt::ui {
+
+class AnalysisRunner;
+class ExportRunner;
+class LibraryWindow;
+class LivePanel;
+class MessageBar;
+class ParameterPanel;
+class PatientPanel;
+class PlaybackController;
+class PlotsView;
+class SessionModel;
+class SkeletonView;
+class StrideTable;
+class TransportBar;
+class TrendsView;
+struct LoadedAnalysis;
+enum class ExportFormat;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void openFile(const QString& path);
+  bool isLoading() const;
+
+  SessionModel* model() const { return model_; }
+  PlaybackController* playback() const { return playback_; }
+  SkeletonView* skeleton() const { return skeleton_; }
+  PlotsView* plots() const { return plots_; }
+  TrendsView* trends() const { return trends_; }
+  StrideTable* strides() const { return strides_; }
+  ParameterPanel* parameters() const { return parameters_; }
+  TransportBar* transport() const { return transport_; }
+  MessageBar* messages() const { return messages_; }
+  AnalysisRunner* runner() const { return runner_; }
+  LivePanel* live() const { return live_; }
+  ExportRunner* exporter() const { return exporter_; }
+
+  // The analysis shown, written to `path` on a worker thread (what File > Export asks for after
+  // its dialog); `earlierPath` adds a comparison to a report. False, with a message shown, when
+  // there is nothing to export.
+  bool exportTo(ExportFormat format, const QString& path, const QString& earlierPath = {});
+  // The session library on the folder recordings go to (File > Session library).
+  LibraryWindow* showLibrary();
+
+  // The window with its 3D view as drawn (see grabWithScene).
+  void grabWindow(std::function<void(const QImage&)> done);
+
+signals:
+  void sessionLoaded(const QString& path);
+  void loadFailed(const QString& path, const QString& message);
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  QDockWidget* addDock(QWidget* widget, const QString& title, const QString& objectName, Qt::DockWidgetArea area);
+  void buildMenus();
+  void onLoaded(const std::shared_ptr<LoadedAnalysis>& loaded);
+  void chooseFile();
+  void chooseExport(ExportFormat format, bool compare);
+  void saveScreenshot();
+  void showShortcuts();
+  void restoreLayout();
+  void resetLayout();
+  void sizeDocksToContent();
+
+  SessionModel* model_;
+  PlaybackController* playback_;
+  AnalysisRunner* runner_;
+  ExportRunner* exporter_;
+  QPointer<LibraryWindow> library_;
+  QList<QAction*> exportActions_; // enabled while a file's analysis is shown
+  MessageBar* messages_;
+  SkeletonView* skeleton_;
+  PlotsView* plots_;
+  TrendsView* trends_;
+  StrideTable* strides_;
+  ParameterPanel* parameters_;
+  PatientPanel* patient_;
+  LivePanel* live_;
+  QDockWidget* liveDock_ = nullptr;
+  TransportBar* transport_;
+  QList<QDockWidget*> docks_;
+  QProgressBar* progress_;
+  QToolButton* cancel_;
+  QLabel* status_;
+  QByteArray defaultState_;
+  QDockWidget* paramsDock_ = nullptr;
+  QDockWidget* plotsDock_ = nullptr;
+  bool layoutFromSettings_ = false; // the user's own layout: leave the dock sizes alone
+};
+
+} // namespace gt::ui
