@@ -91,6 +91,10 @@ struct StreamingAnalyzer::Impl {
   Side anchor = Side::Left;
   Eigen::Vector3d anchorAnkle = Eigen::Vector3d::Zero();
   std::array<RunningMean, 2> shankRateMean;
+  // Each shank's swing: on once its forward rate passes a share of its recent swing peak, off
+  // when the rate falls back through zero (the strike). swingPeakRadS decays slowly.
+  std::array<bool, 2> inSwing{false, false};
+  std::array<double, 2> swingPeakRadS{0.0, 0.0};
   double thighM, shankM, hipW;
   LimbLengths limbs;
   std::vector<LengthEquation> equations;
@@ -270,6 +274,8 @@ struct StreamingAnalyzer::Impl {
     state = State::Tracking;
   }
 
+  static constexpr double kMinSwingRateRadS = 0.8; // a shank turning forward faster swings
+
   void track(const Frame& frame, Update& up) {
     (void)frame;
     std::array<Eigen::Quaterniond, kSegmentCount> fromStanding;
@@ -306,10 +312,24 @@ struct StreamingAnalyzer::Impl {
     }
     // Anchor: the foot whose shank swings forward least is on the ground (the swinging shank
     // turns forward at several rad/s). Hysteresis keeps the choice through double support.
+    // The new anchor is the foot that has just landed: its shank's swing ends at the strike, when
+    // the forward rate falls through zero. Before the first swing is seen, the foot whose shank
+    // turns forward least stands.
+    std::optional<Side> landed;
+    for (Side side : kBothSides) {
+      const auto si = static_cast<std::size_t>(index(side));
+      swingPeakRadS[si] = std::max(lateral[si], swingPeakRadS[si] * (1.0 - 1.0 / (5.0 * rate)));
+      if (!inSwing[si] && lateral[si] > std::max(kMinSwingRateRadS, 0.3 * swingPeakRadS[si])) inSwing[si] = true;
+      if (inSwing[si] && lateral[si] < 0.0) {
+        inSwing[si] = false;
+        landed = side;
+      }
+    }
     const double mL = shankRateMean[0].push(lateral[0]);
     const double mR = shankRateMean[1].push(lateral[1]);
-    const Side now = mL < mR ? Side::Left : Side::Right;
-    if (now != anchor && std::abs(mL - mR) > 0.5) {
+    const bool swingsSeen = swingPeakRadS[0] > kMinSwingRateRadS && swingPeakRadS[1] > kMinSwingRateRadS;
+    const Side now = swingsSeen ? landed.value_or(anchor) : (mL < mR ? Side::Left : Side::Right);
+    if (now != anchor && (swingsSeen || std::abs(mL - mR) > 0.5)) {
       // The new anchor's ankle is where the skeleton puts it at this moment.
       const Eigen::Vector3d hipOld =
           anchorAnkle - (thighM * a.longAxis[index(thighOf(anchor))] + shankM * a.longAxis[index(shankOf(anchor))]);

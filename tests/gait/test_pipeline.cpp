@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 using namespace gt;
 
@@ -150,9 +152,21 @@ private slots:
     std::vector<GaitEvent> events;
     std::size_t poses = 0;
     bool tracked = false;
+    std::optional<Eigen::Vector3f> firstPelvis, lastPelvis;
+    std::int64_t firstIndex = 0, lastIndex = 0;
     for (const Frame& f : s.recording.frames) {
       StreamingAnalyzer::Update u = live.push(f);
       events.insert(events.end(), u.events.begin(), u.events.end());
+      for (const Pose& p : u.poses) {
+        const Eigen::Vector3f hips = 0.5f * (p.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                                             p.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
+        if (!firstPelvis) {
+          firstPelvis = hips;
+          firstIndex = p.index;
+        }
+        lastPelvis = hips;
+        lastIndex = p.index;
+      }
       poses += u.poses.size();
       tracked = tracked || u.state == StreamingAnalyzer::State::Tracking;
     }
@@ -161,6 +175,22 @@ private slots:
     poses += last.poses.size();
     QVERIFY(tracked);
     QVERIFY(poses > s.recording.frames.size() / 2);
+    // The live skeleton walks: each foot anchors from its strike, so it covers the ground as the
+    // walker does, short only by the provisional lengths and the walk before the alignment.
+    QVERIFY(firstPelvis && lastPelvis);
+    const double liveTravelM = (*lastPelvis - *firstPelvis).head<2>().norm();
+    // The truth's hips over the same frames (the live poses begin once the sensors are aligned).
+    const auto truthHips = [&](std::int64_t index) {
+      for (const Pose& p : s.truth.poses)
+        if (p.index == index)
+          return Eigen::Vector3f(0.5f * (p.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                                         p.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]));
+      return Eigen::Vector3f(Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+    };
+    const double walkedM = (truthHips(lastIndex) - truthHips(firstIndex)).head<2>().norm();
+    QVERIFY(std::isfinite(walkedM) && walkedM > 3.0);
+    qInfo("live skeleton travelled %.2f m of the walk's %.2f m", liveTravelM, walkedM);
+    QVERIFY(liveTravelM > 0.6 * walkedM && liveTravelM < 1.2 * walkedM);
     int matched = 0;
     for (const GaitEvent& e : offline.events) {
       const bool found = std::any_of(events.begin(), events.end(), [&](const GaitEvent& l) {
