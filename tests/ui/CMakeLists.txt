@@ -4,8 +4,10 @@ gt_add_test(NAME test_ui_playback SOURCES test_playback.cpp LIBS gt_ui LABELS ui
 # gui: the main window under X (xvfb-run; the xcb platform, since Qt3D 6.4 crashes on offscreen).
 gt_add_test(NAME test_gui_main SOURCES test_gui_main.cpp gui_support.h LIBS gt_ui LABELS gui TIMEOUT 240)
 gt_add_test(NAME test_gui_live SOURCES test_gui_live.cpp gui_support.h LIBS gt_ui gt_emulator LABELS gui TIMEOUT 240)
+# They share one X display under xvfb-run: run in parallel, one window takes the other's focus
+# and keyboard shortcuts (which go to the active window) stop reaching it. One at a time.
 foreach(t test_gui_main test_gui_live)
-  set_tests_properties(${t} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(${t} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" RESOURCE_LOCK x_display)
 endforeach()
 # The desktop entry, AppStream metainfo, MIME type and icon in packaging/.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
