@@ -220,6 +220,38 @@ private slots:
     }
   }
 
+  // A kit joined mid-walk: after 30 s without standing the live analysis guesses, and at the
+  // next standing still it starts again properly, so the knee is right from there on.
+  void streaming_joinedMidWalk_recalibratesAtTheNextStanding() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-corridor"), 4);
+    const auto& frames = s.recording.frames;
+    const auto joinAt = static_cast<std::size_t>(8.0 * s.recording.rateHz);
+    QVERIFY(frames.size() > 2 * joinAt);
+    std::vector<Frame> stream(frames.begin() + static_cast<std::ptrdiff_t>(joinAt), frames.end());
+    const std::size_t secondStart = stream.size();
+    stream.insert(stream.end(), frames.begin(), frames.end()); // the walk again, standing first
+    for (std::size_t k = 0; k < stream.size(); ++k) stream[k].index = static_cast<std::int64_t>(k);
+    StreamingAnalyzer live(s.recording.rateHz);
+    bool guessed = false, again = false;
+    double worstKneeDeg = 0.0;
+    for (const Frame& f : stream) {
+      const StreamingAnalyzer::Update u = live.push(f);
+      for (const std::string& w : u.warnings) {
+        guessed = guessed || w.find("no standing-still period") != std::string::npos;
+        again = again || w.find("calibrated again") != std::string::npos;
+      }
+      for (const Pose& p : u.poses) {
+        if (static_cast<std::size_t>(p.index) < secondStart + static_cast<std::size_t>(10.0 * s.recording.rateHz))
+          continue;
+        // The second walk's knee: flexion stays within what a knee does (the guess gave -60 deg).
+        for (float k : p.kneeFlexionDeg) worstKneeDeg = std::min(worstKneeDeg, static_cast<double>(k));
+      }
+    }
+    QVERIFY(guessed);
+    QVERIFY(again);
+    QVERIFY2(worstKneeDeg > -10.0, qPrintable(QString::number(worstKneeDeg)));
+  }
+
   // A walk that never goes straight (a circle) still gets a live skeleton, with a warning.
   void streaming_alignsOnACircleToo() {
     sim::Scenario sc = sim::scenario("circle");
