@@ -47,7 +47,15 @@ struct Emulator::Link {
   int slave = -1; // kept open here so that the master does not see a hang-up between clients
   std::string slavePath;
   std::string linkPath;
+  // After a reconnect a kit's link is up only once the host is there: until the host's first
+  // bytes (its Identify on connecting) or kHostWaitS, what the kit samples cannot be delivered.
+  bool awaitingHost = false;
+  double awaitingSinceS = 0.0;
 };
+
+namespace {
+constexpr double kHostWaitS = 2.0; // recording time: a host that never speaks gets the stream anyway
+} // namespace
 
 Emulator::Emulator(Recording recording, Options options)
     : rec_(std::move(recording)), opt_(std::move(options)), encoder_(opt_.firstSeq), rng_(opt_.seed) {
@@ -206,6 +214,7 @@ void Emulator::serviceCommands(Link& l) {
   for (;;) {
     const ssize_t n = ::read(l.master, buf, sizeof buf);
     if (n <= 0) break;
+    l.awaitingHost = false;
     if (opt_.protocol == Protocol::Kit) commandDecoder_.feed(std::span(buf, static_cast<std::size_t>(n)), msgs);
   }
   for (const kit::Message& m : msgs) {
@@ -308,7 +317,11 @@ void Emulator::run(const std::atomic<bool>& stop) {
       }
       disconnected = true;
     } else if (!inDisconnect && disconnected) {
-      for (Link* l : links_) openLink(*l);
+      for (Link* l : links_) {
+        openLink(*l);
+        l->awaitingHost = opt_.protocol == Protocol::Kit;
+        l->awaitingSinceS = tS;
+      }
       disconnected = false;
     }
     // A stall holds the frames back and then lets them all go at once.
@@ -326,7 +339,9 @@ void Emulator::run(const std::atomic<bool>& stop) {
     if (!counters_.streaming.load()) continue;
     for (std::size_t m = 0; m < links_.size(); ++m) {
       std::vector<std::uint8_t> bytes = sampleBytes(k, m);
-      if (disconnected) {
+      Link& link = *links_[m];
+      if (link.awaitingHost && tS - link.awaitingSinceS >= kHostWaitS) link.awaitingHost = false;
+      if (disconnected || link.awaitingHost) {
         counters_.framesLost.fetch_add(1);
         continue;
       }

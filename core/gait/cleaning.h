@@ -51,6 +51,8 @@ public:
   std::optional<StandingCalibration> push(const Frame& frame, std::size_t position);
   std::optional<StandingCalibration> finish();
   bool inStill() const { return inRun_; }
+  // Nothing still came near the start: this detector will report nothing more.
+  bool gaveUp() const { return done_ && !inRun_ && run_.empty(); }
 
 private:
   bool windowStill() const;

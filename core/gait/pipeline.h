@@ -59,7 +59,6 @@ public:
   State state() const;
 
 private:
-  void restartAtStanding(const Frame& frame, Update& up);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

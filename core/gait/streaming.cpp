@@ -46,11 +46,7 @@ struct StreamingAnalyzer::Impl {
   State state = State::WaitingForStanding;
   StandingDetector standing;
   std::vector<Frame> beforeCalibration;
-  // Calibrated on a guess (no standing within the first 30 s, as when a kit is joined mid-walk):
-  // the next standing still of 2 s or more starts everything again from there.
-  bool guessed = false;
-  std::optional<StandingDetector> restanding;
-  std::vector<Frame> sinceRestandingStart;
+  bool toldToStand = false; // the clinician was asked to have the patient stand still
   std::size_t pushed = 0;
   std::array<OrientationFilter, kSegmentCount> filters;
   std::array<double, kSegmentCount> gravity{};
@@ -474,58 +470,25 @@ StreamingAnalyzer::Update StreamingAnalyzer::push(const Frame& frame) {
       m.beforeCalibration.erase(m.beforeCalibration.begin(),
                                 m.beforeCalibration.begin() + static_cast<std::ptrdiff_t>(drop));
       m.calibrate(*cal, up);
-    } else if (m.beforeCalibration.size() > static_cast<std::size_t>(30.0 * m.rate)) {
-      // No standing at the start: calibrate on what there is, as analyze() does, and say so.
-      StandingCalibration guess;
-      for (std::size_t s = 0; s < kSegmentCount; ++s) {
-        guess.gravitySensorMs2[s] = m.beforeCalibration.front().imu[s].accSensorMs2.cast<double>();
-        guess.gyrBiasRadS[s] = Eigen::Vector3d::Zero();
-        m.standingAttitude[s] = attitudeFromGravity(guess.gravitySensorMs2[s]);
+    } else if (m.standing.gaveUp()) {
+      // No standing still near the start (a kit joined mid-walk): without it the gyroscope
+      // offsets are unknown and a skeleton would drift away within seconds, so none is shown.
+      // The search starts again; the clinician is told once what to do.
+      if (!m.toldToStand) {
+        up.warnings.push_back("no standing still yet: ask the patient to stand still for 2 s; the live skeleton "
+                              "starts then");
+        m.toldToStand = true;
       }
-      up.warnings.push_back("no standing-still period at the start: gyroscope offsets are unknown; the "
-                            "analysis starts again at the next 2 s of standing still");
-      m.guessed = true;
-      m.restanding.emplace(m.p.cleaning, m.rate);
-      m.calibrate(guess, up);
+      m.standing = StandingDetector(m.p.cleaning, m.rate);
+      m.pushed = 0;
+      m.beforeCalibration.clear();
     }
     up.state = m.state;
     return up;
   }
   m.process(frame, up);
   up.state = m.state;
-  if (m.guessed) restartAtStanding(frame, up);
   return up;
-}
-
-void StreamingAnalyzer::restartAtStanding(const Frame& frame, Update& up) {
-  Impl& m = *impl_;
-  m.sinceRestandingStart.push_back(frame);
-  const std::optional<StandingCalibration> cal = m.restanding->push(frame, m.sinceRestandingStart.size() - 1);
-  if (cal && cal->durationS >= m.p.cleaning.minStandingS) {
-    // A fresh analyser over the frames from the standing on; what was shown before stays shown.
-    const std::vector<Frame> replay(m.sinceRestandingStart.begin() + static_cast<std::ptrdiff_t>(cal->beginFrame),
-                                    m.sinceRestandingStart.end());
-    const double rateHz = m.rate;
-    const PipelineParams params = m.p;
-    impl_ = std::make_unique<Impl>(rateHz, params);
-    up.warnings.push_back("standing still found: the sensors are calibrated again from here");
-    for (const Frame& f : replay) {
-      Update u = push(f);
-      up.poses.insert(up.poses.end(), u.poses.begin(), u.poses.end());
-      up.events.insert(up.events.end(), u.events.begin(), u.events.end());
-      up.strides.insert(up.strides.end(), u.strides.begin(), u.strides.end());
-      up.warnings.insert(up.warnings.end(), u.warnings.begin(), u.warnings.end());
-      if (u.limbs) up.limbs = u.limbs;
-    }
-    up.state = impl_->state;
-    return;
-  }
-  // The detector reports one still stretch near its start: begin it again after one too short,
-  // and while nothing is still.
-  if (cal || (!m.restanding->inStill() && static_cast<double>(m.sinceRestandingStart.size()) > 20.0 * m.rate)) {
-    m.restanding.emplace(m.p.cleaning, m.rate);
-    m.sinceRestandingStart.clear();
-  }
 }
 
 StreamingAnalyzer::Update StreamingAnalyzer::finish() {

@@ -220,9 +220,10 @@ private slots:
     }
   }
 
-  // A kit joined mid-walk: after 30 s without standing the live analysis guesses, and at the
-  // next standing still it starts again properly, so the knee is right from there on.
-  void streaming_joinedMidWalk_recalibratesAtTheNextStanding() {
+  // A kit joined mid-walk: without a standing still the gyroscope offsets are unknown and a
+  // skeleton would drift away (a guess gave knees of -60 deg), so the live analysis asks for a
+  // standing still and starts at the next one; from there the knee is right.
+  void streaming_joinedMidWalk_waitsForTheNextStanding() {
     const sim::Simulation s = sim::simulate(sim::scenario("normal-corridor"), 4);
     const auto& frames = s.recording.frames;
     const auto joinAt = static_cast<std::size_t>(8.0 * s.recording.rateHz);
@@ -232,23 +233,20 @@ private slots:
     stream.insert(stream.end(), frames.begin(), frames.end()); // the walk again, standing first
     for (std::size_t k = 0; k < stream.size(); ++k) stream[k].index = static_cast<std::int64_t>(k);
     StreamingAnalyzer live(s.recording.rateHz);
-    bool guessed = false, again = false;
+    bool asked = false;
+    std::int64_t firstPose = -1;
     double worstKneeDeg = 0.0;
     for (const Frame& f : stream) {
       const StreamingAnalyzer::Update u = live.push(f);
-      for (const std::string& w : u.warnings) {
-        guessed = guessed || w.find("no standing-still period") != std::string::npos;
-        again = again || w.find("calibrated again") != std::string::npos;
-      }
+      for (const std::string& w : u.warnings) asked = asked || w.find("stand still") != std::string::npos;
       for (const Pose& p : u.poses) {
-        if (static_cast<std::size_t>(p.index) < secondStart + static_cast<std::size_t>(10.0 * s.recording.rateHz))
-          continue;
-        // The second walk's knee: flexion stays within what a knee does (the guess gave -60 deg).
+        if (firstPose < 0) firstPose = p.index;
         for (float k : p.kneeFlexionDeg) worstKneeDeg = std::min(worstKneeDeg, static_cast<double>(k));
       }
     }
-    QVERIFY(guessed);
-    QVERIFY(again);
+    QVERIFY(asked);
+    // No skeleton before a standing still: the first pose comes after the first walk's end.
+    QVERIFY(firstPose >= static_cast<std::int64_t>(secondStart - static_cast<std::size_t>(3.0 * s.recording.rateHz)));
     QVERIFY2(worstKneeDeg > -10.0, qPrintable(QString::number(worstKneeDeg)));
   }
 
