@@ -9,6 +9,8 @@ gt_add_test(NAME test_gui_live SOURCES test_gui_live.cpp gui_support.h LIBS gt_u
 foreach(t test_gui_main test_gui_live)
   set_tests_properties(${t} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" RESOURCE_LOCK x_display)
 endforeach()
+# The live test also writes the remembered port, as tests/device's live-session test does.
+set_tests_properties(test_gui_live PROPERTIES RESOURCE_LOCK "x_display;kit_settings")
 # The desktop entry, AppStream metainfo, MIME type and icon in packaging/.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 gt_add_test(NAME test_packaging SOURCES test_packaging.cpp LIBS Qt6::Gui LABELS ui packaging TIMEOUT 60)
