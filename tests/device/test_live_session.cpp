@@ -6,6 +6,7 @@
 #include "core/io/files.h"
 #include "core/io/recording_csv.h"
 #include "core/io/session/session.h"
+#include "tests/support/emulator_thread.h"
 #include "ui/device/live_session.h"
 #include "ui/device/port_discovery.h"
 
@@ -69,19 +70,7 @@ Recording asDelivered(const Recording& in) {
   return out;
 }
 
-struct EmulatorThread {
-  emu::Emulator emulator;
-  std::atomic<bool> stop{false};
-  std::thread thread;
-  EmulatorThread(Recording r, emu::Options o) : emulator(std::move(r), std::move(o)) {
-    emulator.open();
-    thread = std::thread([this] { emulator.run(stop); });
-  }
-  ~EmulatorThread() {
-    stop = true;
-    thread.join();
-  }
-};
+using gt::testing::EmulatorThread;
 
 io::session::SessionInfo info() {
   io::session::SessionInfo i;

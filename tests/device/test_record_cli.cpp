@@ -4,6 +4,7 @@
 // bound is about time.
 #include "app/kit-emulator/emulator.h"
 #include "core/io/session/session.h"
+#include "tests/support/emulator_thread.h"
 
 #include <QProcess>
 #include <QTemporaryDir>
@@ -32,19 +33,7 @@ Recording steadyRecording(double seconds) {
   return r;
 }
 
-struct EmulatorThread {
-  emu::Emulator emulator;
-  std::atomic<bool> stop{false};
-  std::thread thread;
-  EmulatorThread(Recording r, emu::Options o) : emulator(std::move(r), std::move(o)) {
-    emulator.open();
-    thread = std::thread([this] { emulator.run(stop); });
-  }
-  ~EmulatorThread() {
-    stop = true;
-    thread.join();
-  }
-};
+using gt::testing::EmulatorThread;
 
 const QString kCli = QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli");
 

@@ -7,6 +7,7 @@
 
 #include "app/kit-emulator/emulator.h"
 #include "core/io/recording_csv.h"
+#include "tests/support/emulator_thread.h"
 #include "ui/device/port_discovery.h"
 #include "ui/live_panel.h"
 #include "ui/playback_controller.h"
@@ -24,19 +25,7 @@ using namespace gt::ui;
 
 namespace {
 
-struct EmulatorThread {
-  emu::Emulator emulator;
-  std::atomic<bool> stop{false};
-  std::thread thread;
-  EmulatorThread(Recording r, emu::Options o) : emulator(std::move(r), std::move(o)) {
-    emulator.open();
-    thread = std::thread([this] { emulator.run(stop); });
-  }
-  ~EmulatorThread() {
-    stop = true;
-    thread.join();
-  }
-};
+using gt::testing::EmulatorThread;
 
 // Device time shown so far.
 double shownS(const SessionModel& m) { return m.hasPoses() ? m.endS() - m.startS() : 0.0; }
