@@ -121,16 +121,25 @@ inline constexpr int kJointCount = 6;
 std::string_view jointName(Joint j); // left_hip, ...
 
 // The skeleton at one recording frame.
+// An array of N copies of `value` (Eigen's fixed-size types are left uninitialised by `{}`).
+template <class T, std::size_t N> std::array<T, N> filledArray(const T& value) {
+  std::array<T, N> a;
+  a.fill(value);
+  return a;
+}
+
 struct Pose {
   std::int64_t index = 0; // grid index of the frame (time = t0S + index / rateHz)
   // Rotation of each segment from the standing pose, in the global frame: a vector fixed to the
   // segment moves as v_now = q v_standing q*.
-  std::array<Eigen::Quaternionf, kSegmentCount> segmentFromStanding{};
-  std::array<float, 2> kneeFlexionDeg{};                   // by Side
-  std::array<Eigen::Vector3f, kJointCount> jointGlobalM{}; // by Joint
-  std::array<float, kSegmentCount> sagittalDeg{};          // distal end forward positive
-  std::array<float, kSegmentCount> frontalDeg{};           // abduction (distal end outward) positive
-  std::array<bool, 2> stance{};                            // foot on the ground, by Side
+  std::array<Eigen::Quaternionf, kSegmentCount> segmentFromStanding =
+      filledArray<Eigen::Quaternionf, kSegmentCount>(Eigen::Quaternionf::Identity());
+  std::array<float, 2> kneeFlexionDeg{}; // by Side
+  std::array<Eigen::Vector3f, kJointCount> jointGlobalM =
+      filledArray<Eigen::Vector3f, kJointCount>(Eigen::Vector3f::Zero()); // by Joint
+  std::array<float, kSegmentCount> sagittalDeg{};                         // distal end forward positive
+  std::array<float, kSegmentCount> frontalDeg{};                          // abduction (distal end outward) positive
+  std::array<bool, 2> stance{};                                           // foot on the ground, by Side
 };
 
 struct Interval {
