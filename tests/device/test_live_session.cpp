@@ -197,9 +197,14 @@ private slots:
     cfg.reconnectIntervalMs = 50;
     LiveSession live(cfg);
     QSignalSpy errors(&live, &LiveSession::errorOccurred);
+    std::size_t framesInBatches = 0;
+    connect(&live, &LiveSession::batchReady, this, [&](const LiveBatch& b) { framesInBatches += b.frames.size(); });
     live.start();
     QTRY_VERIFY_WITH_TIMEOUT(emu.emulator.counters().finished.load(), 30000);
-    QTest::qWait(300); // what is in flight arrives
+    // What is in flight arrives. A fixed wait lost the last samples when CI ran the GUI tests
+    // beside this one; wait for the count instead, and let the checks below name what is missing.
+    const std::size_t intactCount = emu.emulator.intactSamples().size();
+    for (int waitedMs = 0; framesInBatches < intactCount && waitedMs < 10000; waitedMs += 20) QTest::qWait(20);
     QVERIFY(live.stop());
     QCOMPARE(emu.emulator.counters().connections.load(), 2);
 
