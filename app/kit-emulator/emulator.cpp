@@ -51,10 +51,16 @@ struct Emulator::Link {
   // bytes (its Identify on connecting) or kHostWaitS, what the kit samples cannot be delivered.
   bool awaitingHost = false;
   double awaitingSinceS = 0.0;
+  std::chrono::steady_clock::time_point awaitingSinceWall{};
 };
 
 namespace {
-constexpr double kHostWaitS = 2.0; // recording time: a host that never speaks gets the stream anyway
+// A host that never speaks gets the stream anyway after this much recording time, and no sooner
+// than kHostWaitWallS of real time: a host reconnects in real time, and on a loaded machine at
+// 5x speed two recorded seconds were too short for it; frames written before it had the port
+// open were counted as delivered and then never arrived.
+constexpr double kHostWaitS = 2.0;
+constexpr double kHostWaitWallS = 2.0;
 } // namespace
 
 Emulator::Emulator(Recording recording, Options options)
@@ -321,6 +327,7 @@ void Emulator::run(const std::atomic<bool>& stop) {
         openLink(*l);
         l->awaitingHost = opt_.protocol == Protocol::Kit;
         l->awaitingSinceS = tS;
+        l->awaitingSinceWall = Clock::now();
       }
       disconnected = false;
     }
@@ -340,7 +347,9 @@ void Emulator::run(const std::atomic<bool>& stop) {
     for (std::size_t m = 0; m < links_.size(); ++m) {
       std::vector<std::uint8_t> bytes = sampleBytes(k, m);
       Link& link = *links_[m];
-      if (link.awaitingHost && tS - link.awaitingSinceS >= kHostWaitS) link.awaitingHost = false;
+      if (link.awaitingHost && tS - link.awaitingSinceS >= kHostWaitS &&
+          Clock::now() - link.awaitingSinceWall >= std::chrono::duration<double>(kHostWaitWallS))
+        link.awaitingHost = false;
       if (disconnected || link.awaitingHost) {
         counters_.framesLost.fetch_add(1);
         continue;
