@@ -39,7 +39,11 @@ struct AlignmentParams {
   bool correctSensorHeadingDrift = true; // pull each sensor's heading to the consensus of all four
   bool hingeRefinesThighs = true;        // the knee's hinge sets each thigh's heading from its shank
   bool strideRefinesShanks = true;       // each shank's straight strides set its heading (a second pass)
-  double driftSmoothingS = 10.0;         // a sensor's heading drift is slow; turns are not
+  // That first pass looks at the recording only until it has seen this much walking: a
+  // constant heading offset per shank is pinned by a hundred straight strides, and the pass
+  // over a whole hour would cost as much as the analysis itself. 0: the whole recording.
+  double strideRefineWalkingS = 150.0;
+  double driftSmoothingS = 10.0; // a sensor's heading drift is slow; turns are not
 };
 
 // Eq. 6-7 for one sensor: the angle of the global X axis (the subject's right) in the sensor's

@@ -73,14 +73,6 @@ Biquad Biquad::butterworthLowPass(double cutoffHz, double rateHz) {
   return f;
 }
 
-double Biquad::step(double x) {
-  if (passThrough_) return x;
-  const double y = b0_ * x + z1_;
-  z1_ = b1_ * x - a1_ * y + z2_;
-  z2_ = b2_ * x - a2_ * y;
-  return y;
-}
-
 void Biquad::settle(double x) {
   // Steady state for a constant input: the DC gain is one, so the output equals x.
   z1_ = x * (1.0 - b0_);

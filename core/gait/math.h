@@ -44,7 +44,15 @@ class Biquad {
 public:
   Biquad() = default;
   static Biquad butterworthLowPass(double cutoffHz, double rateHz);
-  double step(double x);
+  // Inline: it runs per sample in every filter of the pipeline, and a call per sample cost
+  // more than the filter itself.
+  double step(double x) {
+    if (passThrough_) return x;
+    const double y = b0_ * x + z1_;
+    z1_ = b1_ * x - a1_ * y + z2_;
+    z2_ = b2_ * x - a2_ * y;
+    return y;
+  }
   // Sets the state as if the input had been `x` forever (no start-up transient).
   void settle(double x);
   bool passThrough() const { return passThrough_; }

@@ -55,6 +55,7 @@ std::vector<std::pair<std::string, std::string>> describeParams(const PipelinePa
   d.emplace_back("alignment.pca_window_cycles", num(p.alignment.pcaWindowCycles));
   d.emplace_back("alignment.fusion",
                  p.alignment.fusion == HeadingFusion::PaperVariance ? "paper_variance" : "ratio_circular");
+  d.emplace_back("alignment.stride_refine_walking_s", num(p.alignment.strideRefineWalkingS));
   d.emplace_back("alignment.track_heading_per_stride", p.alignment.trackHeadingPerStride ? "true" : "false");
   d.emplace_back("events.tau", num(p.events.tau));
   d.emplace_back("events.toe_off",

@@ -44,7 +44,7 @@ struct Tracked {
   std::array<std::vector<Eigen::Quaternionf>, kSegmentCount> fromStanding;
   std::array<std::vector<Eigen::Vector3f>, kSegmentCount> gyrGlobal, accLinGlobal;
   std::array<Eigen::Quaterniond, kSegmentCount> standingSensorToGlobal{};
-  HeadingTrack heading;
+  const HeadingTrack* heading = nullptr;
 };
 
 Eigen::Quaterniond refAt(const Oriented& o, std::size_t s, std::size_t k) { return o.sensorToRef[s][k].cast<double>(); }
@@ -71,25 +71,26 @@ std::array<std::vector<double>, kSegmentCount> twistsOf(const Oriented& o) {
 // The global signals for the headings `lateralAngle` (Eq. 7's theta per sensor, refinements
 // included): the walking direction, each sensor's drift pulled to the consensus, and the
 // rotations from standing, rates and accelerations in the global frame.
+// Over the first `frameCount` frames; the heading track (which does not depend on the headings
+// `lateralAngle`) is computed once and shared by both passes.
 Tracked track(const Oriented& o, const std::vector<Frame>& frames,
-              const std::array<double, kSegmentCount>& lateralAngle,
-              const std::array<std::vector<double>, kSegmentCount>& twist, FrameRange window, double cycleS,
-              double rate, const AlignmentParams& params, bool shanksOnly = false) {
+              const std::array<double, kSegmentCount>& lateralAngle, const HeadingTrack& heading,
+              std::size_t frameCount, bool shanksOnly = false) {
   Tracked t;
-  t.heading = trackWalkingHeading(twist, window, cycleS, rate, params);
+  t.heading = &heading;
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
     if (shanksOnly && isThigh(static_cast<Segment>(s))) continue;
     auto& fs = t.fromStanding[s];
     auto& gg = t.gyrGlobal[s];
     auto& ag = t.accLinGlobal[s];
-    fs.resize(o.n);
-    gg.resize(o.n);
-    ag.resize(o.n);
-    const auto& drift = t.heading.driftRad[s];
+    fs.resize(frameCount);
+    gg.resize(frameCount);
+    ag.resize(frameCount);
+    const auto& drift = heading.driftRad[s];
     auto global = [&](std::size_t k) { return quatAboutZ(-lateralAngle[s] - drift[k]) * refAt(o, s, k); };
     t.standingSensorToGlobal[s] = global(o.standEnd);
     const Eigen::Quaterniond standInv = t.standingSensorToGlobal[s].conjugate();
-    for (std::size_t k = 0; k < o.n; ++k) {
+    for (std::size_t k = 0; k < frameCount; ++k) {
       const Eigen::Quaterniond q = global(k);
       fs[k] = (q * standInv).normalized().cast<float>();
       gg[k] = (q * (vec(frames[k].imu[s].gyrSensorRadS) - o.gyrBiasRadS[s][k].cast<double>())).cast<float>();
@@ -349,14 +350,31 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   report(progress, 0.45, "walking direction");
 
   // Stages 5-10 for a set of headings; run twice when the shanks' strides refine the headings.
-  // With `directions`, only as far as each shank's strides (for the alignment's second pass).
+  // With `directions`, only as far as each shank's strides (for the alignment's second pass),
+  // and over the frames `tr` holds (a prefix of the recording).
+  const HeadingTrack heading = trackWalkingHeading(twist, alignWindow, cycleS, rate, params.alignment);
+  // The walking frame's right, per frame: both passes read it.
+  std::vector<Eigen::Vector3d> rightAt(o.n);
+  for (std::size_t k = 0; k < o.n; ++k) rightAt[k] = rightOf(heading.walkingRad[k]);
   std::array<std::optional<Eigen::Vector3d>, 2> leverArms; // found by the first pass, kept by the second
   auto stagesFrom = [&](const Tracked& tr, AnalysisResult& res, std::vector<StrideDirection>* directions) {
-    res.turns = detectTurns(tr.heading.walkingRad, o.timeS, rate, params.alignment);
+    const std::size_t m = tr.fromStanding[static_cast<std::size_t>(index(Segment::LeftShank))].size();
+    // The per-frame inputs cut to the frames tracked (copies only for a prefix).
+    auto prefix = [m](const auto& v) {
+      return std::decay_t<decltype(v)>(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m));
+    };
+    const bool whole = m == o.n;
+    const std::vector<double> timeCut = whole ? std::vector<double>{} : prefix(o.timeS);
+    const std::vector<double> headingCut = whole ? std::vector<double>{} : prefix(heading.walkingRad);
+    const std::vector<bool> walkingCut = whole ? std::vector<bool>{} : prefix(walking);
+    const std::vector<double>& timeS = whole ? o.timeS : timeCut;
+    const std::vector<double>& walkingRad = whole ? heading.walkingRad : headingCut;
+    const std::vector<bool>& walkingM = whole ? walking : walkingCut;
+    res.turns = detectTurns(walkingRad, timeS, rate, params.alignment);
     SkeletonInput sk;
     sk.rateHz = rate;
-    sk.timeS = &o.timeS;
-    sk.walkingHeadingRad = &tr.heading.walkingRad;
+    sk.timeS = &timeS;
+    sk.walkingHeadingRad = &walkingRad;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
       sk.motion[s] =
           SegmentMotion{&tr.fromStanding[s], tr.standingSensorToGlobal[s], &tr.gyrGlobal[s], &tr.accLinGlobal[s]};
@@ -368,9 +386,9 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     for (Side side : kBothSides) {
       const auto shank = static_cast<std::size_t>(index(shankOf(side)));
       const auto thigh = static_cast<std::size_t>(index(thighOf(side)));
-      std::vector<double> lateral(o.n), vertical(o.n), accNorm(o.n);
-      for (std::size_t k = 0; k < o.n; ++k) {
-        lateral[k] = tr.gyrGlobal[shank][k].cast<double>().dot(rightOf(tr.heading.walkingRad[k]));
+      std::vector<double> lateral(m), vertical(m), accNorm(m);
+      for (std::size_t k = 0; k < m; ++k) {
+        lateral[k] = tr.gyrGlobal[shank][k].cast<double>().dot(rightAt[k]);
         vertical[k] = tr.accLinGlobal[shank][k].z();
         accNorm[k] = vec(rec.frames[k].imu[shank].accSensorMs2).norm();
       }
@@ -379,14 +397,14 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
         filtFilt(vertical, params.cleaning.lowPassCutoffHz, rate);
       }
       const SideEventPositions gyroEvents =
-          detectShankGyroEvents(lateral, accNorm, walking, cycleS, rate, params.events, 0, o.n);
+          detectShankGyroEvents(lateral, accNorm, walkingM, cycleS, rate, params.events, 0, m);
       SideEventPositions& out = ev[static_cast<std::size_t>(index(side))];
       if (params.events.toeOff == ToeOffMethod::ShankGyro) {
         out.toeOff = gyroEvents.toeOff;
       } else {
         std::vector<double> pitch(angles.sagittalRad[thigh].begin(), angles.sagittalRad[thigh].end());
         if (params.cleaning.lowPassCutoffHz > 0.0) filtFilt(pitch, params.cleaning.lowPassCutoffHz, rate);
-        out.toeOff = detectThighPitchToeOffs(pitch, walking, cycleS, rate, params.events);
+        out.toeOff = detectThighPitchToeOffs(pitch, walkingM, cycleS, rate, params.events);
       }
       if (params.events.footStrike == FootStrikeMethod::ShankGyro) {
         out.footStrike = gyroEvents.footStrike;
@@ -401,7 +419,7 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     gi.angles = &angles;
     gi.events = &ev;
     gi.standingEndFrame = o.standEnd;
-    gi.walking = &walking;
+    gi.walking = &walkingM;
     gi.gapBefore = &o.gapBefore;
     gi.faults = &faults;
     gi.turns = &res.turns;
@@ -413,7 +431,19 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   const bool refine = params.alignment.strideRefinesShanks && window.has_value();
   // The first pass needs the thighs only when their pitch times the toe offs.
   const bool shanksOnly = refine && params.events.toeOff != ToeOffMethod::ThighPitchValley;
-  Tracked tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment, shanksOnly);
+  // ... and the frames only until enough walking has been seen (past the standing period).
+  std::size_t firstPassFrames = o.n;
+  if (refine && params.alignment.strideRefineWalkingS > 0.0) {
+    const auto wanted = static_cast<std::size_t>(params.alignment.strideRefineWalkingS * rate);
+    std::size_t seen = 0;
+    for (std::size_t k = 0; k < o.n; ++k) {
+      if (walking[k] && ++seen == wanted) {
+        firstPassFrames = std::max(o.standEnd + 1, k + 1);
+        break;
+      }
+    }
+  }
+  Tracked tracked = track(o, frames, lateralAngle, heading, refine ? firstPassFrames : o.n, shanksOnly);
   report(progress, 0.55, "gait events");
   if (refine) {
     // Pass 1 gives each shank's strides; their directions are the walking direction, free of the
@@ -428,7 +458,7 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
       for (const StrideDirection& d : directions) {
         if (d.side != side || !d.straight) continue;
         const auto k = static_cast<std::size_t>(std::clamp(d.midPos, 0.0, static_cast<double>(o.n - 1)));
-        offsets.push_back(wrapAngleRad(d.headingRad - tracked.heading.walkingRad[k]));
+        offsets.push_back(wrapAngleRad(d.headingRad - heading.walkingRad[k]));
       }
       if (offsets.size() < 3) continue;
       const double eps = circularMeanRad(offsets, {});
@@ -438,7 +468,7 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
       if (params.alignment.hingeRefinesThighs) lateralAngle[static_cast<std::size_t>(index(thighOf(side)))] += eps;
     }
     tracked = Tracked{}; // the first pass's copy goes before the second's is made (an hour is large)
-    tracked = track(o, frames, lateralAngle, twist, alignWindow, cycleS, rate, params.alignment);
+    tracked = track(o, frames, lateralAngle, heading, o.n);
   }
   // The reference-frame attitudes have all gone into `tracked`: free them for what follows.
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
