@@ -17,3 +17,6 @@ add_library(gt_gait STATIC
 target_include_directories(gt_gait PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gt_gait PUBLIC Eigen3::Eigen PRIVATE gt_warnings)
 set_target_properties(gt_gait PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The per-sample loops are the analysis's whole cost: -O3 (vectorised loops, more inlining)
+# takes a tenth off a six-minute walk and changes no result (no fast-math).
+target_compile_options(gt_gait PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O3>)

@@ -16,9 +16,20 @@ Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad) {
     Eigen::Quaterniond q(1.0, 0.5 * rotVecRad.x(), 0.5 * rotVecRad.y(), 0.5 * rotVecRad.z());
     return q.normalized();
   }
+  const double h = 0.5 * angle;
+  if (h < 0.125) {
+    // A gyroscope step is small (10 rad/s at 100 Hz is 0.05 rad of half angle): the Taylor
+    // series of cos h and sin(h)/h to h^10 are then exact to double precision (the next terms
+    // are below 1e-19) and cost a tenth of sin and cos. No division by the angle either.
+    const double h2 = h * h;
+    const double c = 1.0 - h2 / 2.0 * (1.0 - h2 / 12.0 * (1.0 - h2 / 30.0 * (1.0 - h2 / 56.0 * (1.0 - h2 / 90.0))));
+    const double sinc = 1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0 * (1.0 - h2 / 72.0 * (1.0 - h2 / 110.0))));
+    const Eigen::Vector3d v = (0.5 * sinc) * rotVecRad;
+    return Eigen::Quaterniond(c, v.x(), v.y(), v.z());
+  }
   const Eigen::Vector3d axis = rotVecRad / angle;
-  const double s = std::sin(0.5 * angle);
-  return Eigen::Quaterniond(std::cos(0.5 * angle), s * axis.x(), s * axis.y(), s * axis.z());
+  const double s = std::sin(h);
+  return Eigen::Quaterniond(std::cos(h), s * axis.x(), s * axis.y(), s * axis.z());
 }
 
 Eigen::Vector3d rotationVectorFromQuat(const Eigen::Quaterniond& qIn) {

@@ -66,6 +66,22 @@ Motion swinging() {
 class TestOrientation : public QObject {
   Q_OBJECT
 private slots:
+  void rotationVector_smallAngleSeries_matchesSinCos() {
+    // The series used below a quarter radian must agree with sin and cos to a few units in the
+    // last place on both sides of the switch, in every direction.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (double angle : {1e-9, 1e-6, 1e-3, 0.01, 0.05, 0.1, 0.2, 0.2499999, 0.25, 0.2500001, 0.3, 1.0, 3.0}) {
+      for (int trial = 0; trial < 20; ++trial) {
+        const Eigen::Vector3d axis = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+        const Eigen::Quaterniond q = quatFromRotationVector(angle * axis);
+        const Eigen::Quaterniond expected(Eigen::AngleAxisd(angle, axis));
+        QVERIFY2((q.coeffs() - expected.coeffs()).cwiseAbs().maxCoeff() < 4e-16,
+                 qPrintable(QString("angle %1").arg(angle)));
+      }
+    }
+  }
+
   void attitudeFromGravity_putsGravityOnZ_forAnyOrientation() {
     std::mt19937 rng(7);
     std::normal_distribution<double> n(0.0, 1.0);
