@@ -16,7 +16,14 @@ inline constexpr double kGravityMs2 = 9.80665; // standard gravity; the standing
 inline constexpr double kDegPerRad = 180.0 / kPi;
 
 // To [-pi, pi]. Most angles are already there; std::remainder is costly on the hot paths.
-inline double wrapAngleRad(double a) { return a >= -kPi && a <= kPi ? a : std::remainder(a, 2.0 * kPi); }
+inline double wrapAngleRad(double a) {
+  if (a >= -kPi && a <= kPi) return a;
+  // One turn off (twice a half angle often is): the subtraction is exact there (Sterbenz), so it
+  // equals std::remainder, at a tenth of its cost.
+  if (a > kPi && a < 3.0 * kPi) return a - 2.0 * kPi;
+  if (a < -kPi && a > -3.0 * kPi) return a + 2.0 * kPi;
+  return std::remainder(a, 2.0 * kPi);
+}
 
 // Rotation vector (axis times angle, rad) to quaternion, exact for any angle.
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad);

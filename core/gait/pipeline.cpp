@@ -331,9 +331,16 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     const Eigen::Quaterniond standInv = refAt(o, s, o.standEnd).conjugate();
     const Eigen::Quaterniond toGlobal = quatAboutZ(-lateralAngle[s]);
     for (std::size_t k = 0; k < o.n; ++k) {
-      // The long axis with the segment's own heading change taken out, turned to the global frame.
-      const Eigen::Vector3d u =
-          toGlobal * (quatAboutZ(-twist[s][k]) * refAt(o, s, k) * standInv * Eigen::Vector3d(0, 0, -1));
+      // The long axis with the segment's own heading change (twist[s][k], the twist about Z of
+      // this same rotation) taken out, turned to the global frame. The inverse twist comes from
+      // the rotation's w and z directly: the same rotation as quatAboutZ(-twist), without its
+      // sine and cosine.
+      const Eigen::Quaterniond fromStanding = refAt(o, s, k) * standInv;
+      const double r = std::sqrt(fromStanding.w() * fromStanding.w() + fromStanding.z() * fromStanding.z());
+      const Eigen::Quaterniond untwist =
+          r < 1e-15 ? Eigen::Quaterniond::Identity()
+                    : Eigen::Quaterniond(fromStanding.w() / r, 0.0, 0.0, -fromStanding.z() / r);
+      const Eigen::Vector3d u = toGlobal * (untwist * fromStanding * Eigen::Vector3d(0, 0, -1));
       pitch[k] = std::atan2(u.y(), -u.z());
     }
     return pitch;

@@ -82,6 +82,27 @@ private slots:
     }
   }
 
+  void wrapAngle_equalsRemainder_everywhere() {
+    // The shortcut for angles one turn off must give std::remainder's result bit for bit.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> any(-20.0, 20.0);
+    std::vector<double> angles{kPi,
+                               -kPi,
+                               3.0 * kPi,
+                               -3.0 * kPi,
+                               std::nextafter(kPi, 4.0),
+                               std::nextafter(-kPi, -4.0),
+                               std::nextafter(3.0 * kPi, 0.0),
+                               std::nextafter(-3.0 * kPi, 0.0),
+                               2.0 * kPi,
+                               0.0};
+    for (int i = 0; i < 100000; ++i) angles.push_back(any(rng));
+    for (double a : angles) {
+      const double expected = a >= -kPi && a <= kPi ? a : std::remainder(a, 2.0 * kPi);
+      QVERIFY2(wrapAngleRad(a) == expected, qPrintable(QString::number(a, 'g', 17))); // exact, not fuzzy
+    }
+  }
+
   void attitudeFromGravity_putsGravityOnZ_forAnyOrientation() {
     std::mt19937 rng(7);
     std::normal_distribution<double> n(0.0, 1.0);
