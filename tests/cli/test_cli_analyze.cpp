@@ -4,6 +4,8 @@
 #include "core/io/analysis_json.h"
 #include "core/io/files.h"
 
+#include "tests/support/cli_run.h"
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -12,22 +14,9 @@
 
 namespace {
 
-const QString kCli = QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli");
+using Run = gt::testing::CliRun;
 
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Run run(const QStringList& args) {
-  QProcess p;
-  // The outputs must be owner-only even when the user's umask would share them.
-  p.setChildProcessModifier([] { ::umask(000); });
-  p.start(kCli, args);
-  p.waitForFinished(60000);
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-             QString::fromUtf8(p.readAllStandardError())};
-}
+Run run(const QStringList& args) { return gt::testing::runCli(args); }
 
 // Ten seconds of four sensors at rest, 100 Hz, with `skip` rows left out.
 std::string stillRecording(int skipFrom = -1, int skipCount = 0) {

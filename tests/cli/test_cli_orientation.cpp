@@ -3,6 +3,8 @@
 // turning about the vertical at a constant rate.
 #include "core/io/files.h"
 
+#include "tests/support/cli_run.h"
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -15,16 +17,12 @@
 
 namespace {
 
-const QString kCli = QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli");
 constexpr double kPi = 3.14159265358979323846;
 
 int run(const QStringList& args, QString* err = nullptr) {
-  QProcess p;
-  p.setChildProcessModifier([] { ::umask(000); });
-  p.start(kCli, args);
-  p.waitForFinished(60000);
-  if (err) *err = QString::fromUtf8(p.readAllStandardError());
-  return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  const gt::testing::CliRun r = gt::testing::runCli(args);
+  if (err) *err = r.err;
+  return r.exitCode;
 }
 
 // The sensor's Z axis is tilted 30 deg about its X axis (so gravity reads in y and z). It stands

@@ -5,7 +5,9 @@
 #include "core/io/session/session_csv.h"
 #include "tests/report/pdf_text.h"
 
+#include "tests/support/cli_run.h"
 #include <QDir>
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -14,26 +16,15 @@
 
 namespace {
 
-const QString kCli = QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli");
-
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
+using Run = gt::testing::CliRun;
 
 Run run(const QStringList& args) {
-  QProcess p;
   // No display and no platform chosen: the command must pick the offscreen platform itself.
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.remove("DISPLAY");
   env.remove("WAYLAND_DISPLAY");
   env.remove("QT_QPA_PLATFORM");
-  p.setProcessEnvironment(env);
-  p.setChildProcessModifier([] { ::umask(000); });
-  p.start(kCli, args);
-  p.waitForFinished(60000);
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-             QString::fromUtf8(p.readAllStandardError())};
+  return gt::testing::runCli(args, 60000, env);
 }
 
 // Ten seconds of four sensors at rest with the patient's metadata; rows 500-519 left out.

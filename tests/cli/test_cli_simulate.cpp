@@ -6,6 +6,8 @@
 #include "core/io/kinematics_csv.h"
 #include "core/io/recording_csv.h"
 
+#include "tests/support/cli_run.h"
+
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -14,21 +16,9 @@
 
 namespace {
 
-const QString kCli = QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli");
+using Run = gt::testing::CliRun;
 
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Run run(const QStringList& args) {
-  QProcess p;
-  p.setChildProcessModifier([] { ::umask(000); });
-  p.start(kCli, args);
-  p.waitForFinished(120000);
-  return Run{p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-             QString::fromUtf8(p.readAllStandardError())};
-}
+Run run(const QStringList& args) { return gt::testing::runCli(args, 120000); }
 
 mode_t modeOf(const QString& path) {
   struct stat st {};
