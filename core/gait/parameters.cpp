@@ -41,6 +41,22 @@ struct LegTrack {
   }
 };
 
+// Every foot strike after each leg's first, both legs merged in time order: stances[j] of `side`.
+struct StrikeRef {
+  Side side;
+  std::size_t j;
+  double pos;
+};
+std::vector<StrikeRef> strikesInTimeOrder(const std::array<LegTrack, 2>& legs) {
+  std::vector<StrikeRef> items;
+  for (Side side : kBothSides) {
+    const LegTrack& leg = legs[static_cast<std::size_t>(index(side))];
+    for (std::size_t j = 1; j < leg.stances.size(); ++j) items.push_back({side, j, leg.stances[j].footStrikePos});
+  }
+  std::sort(items.begin(), items.end(), [](const StrikeRef& a, const StrikeRef& b) { return a.pos < b.pos; });
+  return items;
+}
+
 // Builds the stances of one leg from its events: each foot strike with the first toe off
 // before the next foot strike. A foot strike with no toe off before the next one is dropped
 // (one of the two is spurious; the next strike is the safer anchor).
@@ -346,19 +362,8 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
     leg.footprints[0] = (side == Side::Left ? -0.5 : 0.5) * w * l + Eigen::Vector3d(0, 0, h);
   }
   {
-    struct Item {
-      Side side;
-      std::size_t j;
-      double key;
-    };
-    std::vector<Item> items;
-    for (Side side : kBothSides) {
-      const LegTrack& leg = legs[static_cast<std::size_t>(index(side))];
-      for (std::size_t j = 1; j < leg.stances.size(); ++j) items.push_back({side, j, leg.stances[j].footStrikePos});
-    }
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
     std::array<std::size_t, 2> latest{0, 0};
-    for (const Item& it : items) {
+    for (const StrikeRef& it : strikesInTimeOrder(legs)) {
       LegTrack& S = legs[static_cast<std::size_t>(index(it.side))];
       const LegTrack& O = legs[static_cast<std::size_t>(index(otherSide(it.side)))];
       const std::size_t j = it.j;
@@ -601,21 +606,10 @@ void buildGait(const GaitInput& in, const PipelineParams& params, AnalysisResult
   result.symmetry.stanceTimePct = symmetryIndexPct(L.stanceTimeS.mean, R.stanceTimeS.mean);
   {
     // Midpoints of the latest left and right footprints, after each new footprint.
-    struct Item {
-      Side side;
-      std::size_t j;
-      double key;
-    };
-    std::vector<Item> items;
-    for (Side side : kBothSides) {
-      const LegTrack& leg = legs[static_cast<std::size_t>(index(side))];
-      for (std::size_t j = 1; j < leg.stances.size(); ++j) items.push_back({side, j, leg.stances[j].footStrikePos});
-    }
-    std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.key < b.key; });
     std::array<Eigen::Vector3d, 2> last{legs[0].footprints[0], legs[1].footprints[0]};
     Eigen::Vector3d mid = 0.5 * (last[0] + last[1]);
     double distance = 0.0;
-    for (const Item& it : items) {
+    for (const StrikeRef& it : strikesInTimeOrder(legs)) {
       last[static_cast<std::size_t>(index(it.side))] = legs[static_cast<std::size_t>(index(it.side))].footprints[it.j];
       const Eigen::Vector3d next = 0.5 * (last[0] + last[1]);
       distance += horizontal(next - mid).norm();
