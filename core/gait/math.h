@@ -16,7 +16,14 @@ inline constexpr double kGravityMs2 = 9.80665; // standard gravity; the standing
 inline constexpr double kDegPerRad = 180.0 / kPi;
 
 // To [-pi, pi]. Most angles are already there; std::remainder is costly on the hot paths.
-inline double wrapAngleRad(double a) { return a >= -kPi && a <= kPi ? a : std::remainder(a, 2.0 * kPi); }
+inline double wrapAngleRad(double a) {
+  if (a >= -kPi && a <= kPi) return a;
+  // One turn off (twice a half angle often is): the subtraction is exact there (Sterbenz), so it
+  // equals std::remainder, at a tenth of its cost.
+  if (a > kPi && a < 3.0 * kPi) return a - 2.0 * kPi;
+  if (a < -kPi && a > -3.0 * kPi) return a + 2.0 * kPi;
+  return std::remainder(a, 2.0 * kPi);
+}
 
 // Rotation vector (axis times angle, rad) to quaternion, exact for any angle.
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad);
@@ -44,7 +51,15 @@ class Biquad {
 public:
   Biquad() = default;
   static Biquad butterworthLowPass(double cutoffHz, double rateHz);
-  double step(double x);
+  // Inline: it runs per sample in every filter of the pipeline, and a call per sample cost
+  // more than the filter itself.
+  double step(double x) {
+    if (passThrough_) return x;
+    const double y = b0_ * x + z1_;
+    z1_ = b1_ * x - a1_ * y + z2_;
+    z2_ = b2_ * x - a2_ * y;
+    return y;
+  }
   // Sets the state as if the input had been `x` forever (no start-up transient).
   void settle(double x);
   bool passThrough() const { return passThrough_; }
