@@ -44,7 +44,6 @@ struct Tracked {
   std::array<std::vector<Eigen::Quaternionf>, kSegmentCount> fromStanding;
   std::array<std::vector<Eigen::Vector3f>, kSegmentCount> gyrGlobal, accLinGlobal;
   std::array<Eigen::Quaterniond, kSegmentCount> standingSensorToGlobal{};
-  const HeadingTrack* heading = nullptr;
 };
 
 Eigen::Quaterniond refAt(const Oriented& o, std::size_t s, std::size_t k) { return o.sensorToRef[s][k].cast<double>(); }
@@ -69,15 +68,13 @@ std::array<std::vector<double>, kSegmentCount> twistsOf(const Oriented& o) {
 }
 
 // The global signals for the headings `lateralAngle` (Eq. 7's theta per sensor, refinements
-// included): the walking direction, each sensor's drift pulled to the consensus, and the
-// rotations from standing, rates and accelerations in the global frame.
-// Over the first `frameCount` frames; the heading track (which does not depend on the headings
-// `lateralAngle`) is computed once and shared by both passes.
+// included), with each sensor's drift pulled to the consensus by `heading`: the rotations from
+// standing, rates and accelerations in the global frame, over the first `frameCount` frames.
+// The heading track does not depend on `lateralAngle`, so both passes share one.
 Tracked track(const Oriented& o, const std::vector<Frame>& frames,
               const std::array<double, kSegmentCount>& lateralAngle, const HeadingTrack& heading,
               std::size_t frameCount, bool shanksOnly = false) {
   Tracked t;
-  t.heading = &heading;
   for (std::size_t s = 0; s < kSegmentCount; ++s) {
     if (shanksOnly && isThigh(static_cast<Segment>(s))) continue;
     auto& fs = t.fromStanding[s];
