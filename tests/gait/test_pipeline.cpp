@@ -89,6 +89,30 @@ private slots:
     QVERIFY(r.estimate.turns.size() >= 4);
   }
 
+  // The stride-direction pass may look at a prefix of the walk only (the speed of long
+  // recordings depends on it): over the first 30 s of a 4-turn corridor walk it must set the
+  // headings about as well as over the whole walk. Measured: distance error 1.45 % (prefix) and
+  // 2.08 % (whole), heading 1.07 and 0.79 deg, the two distances 0.6 % apart; the bounds are the
+  // corridor's above and 1.6 times that gap.
+  void strideDirectionsFromAPrefix_likeFromTheWholeWalk() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-corridor"), 3);
+    PipelineParams prefix, whole;
+    prefix.alignment.strideRefineWalkingS = 30.0;
+    whole.alignment.strideRefineWalkingS = 0.0;
+    double walkingS = 0.0;
+    for (const Interval& bout : s.truth.walkingBouts) walkingS += bout.endS - bout.startS;
+    QVERIFY(walkingS > 45.0); // so that 30 s is a part of the walk, not all of it
+    const AnalysisResult a = analyze(s.recording, prefix);
+    const AnalysisResult b = analyze(s.recording, whole);
+    const eval::Comparison ca = eval::compare(s.truth, a), cb = eval::compare(s.truth, b);
+    logFigures("corridor, 30 s prefix", ca);
+    logFigures("corridor, whole walk", cb);
+    QVERIFY(worst(ca.headingErrorDeg) < 3.0);
+    QVERIFY(std::abs(ca.distanceErrorPct) < 3.5);
+    QVERIFY(std::abs(a.distanceM - b.distanceM) < 0.01 * b.distanceM);
+    QCOMPARE(a.strides.size(), b.strides.size());
+  }
+
   // Nothing in the method may depend on how the sensors sit on the legs: random orientations give
   // the same accuracy as the lateral mounting, within the seed-to-seed scatter.
   void randomMounting_givesTheSameAccuracy() {
