@@ -138,6 +138,39 @@ private slots:
     QVERIFY(r.cmp.footStrike.medianAbsS() < 0.010);
   }
 
+  // Walked the other way round: without a magnetometer a walk towards another compass direction
+  // gives the sensors the very same signals, so the direction that can matter is the turning
+  // one. The circle walked counter-clockwise instead of clockwise (the inner leg changes sides)
+  // must come out as accurate, and its turns positive. One circle's figures scatter from seed to
+  // seed (distance 0 to 7 %), so three seeds each way are averaged. Measured (seeds 1-3): stride
+  // 8.3 % clockwise and 9.9 % counter-clockwise, distance 3.0 % and 6.7 %; the bounds sit about
+  // 1.5 times above the measured means and their gaps.
+  void circleEitherWayRound_sameAccuracy() {
+    double stride[2] = {0.0, 0.0}, distance[2] = {0.0, 0.0};
+    for (int way = 0; way < 2; ++way) {
+      sim::Scenario sc = sim::scenario("circle");
+      if (way == 1) {
+        for (sim::WalkSegment& seg : sc.protocol.segments) seg.angleDeg = -seg.angleDeg;
+      }
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const Run r = runScenario(sc, seed);
+        logFigures(way == 0 ? "circle clockwise" : "circle counter-clockwise", r.cmp);
+        QCOMPARE(r.cmp.matchedStrides, r.cmp.truthStrides);
+        QVERIFY(!r.estimate.turns.empty());
+        for (const Turn& t : r.estimate.turns) QVERIFY((t.angleDeg > 0.0) == (way == 1)); // counter-clockwise positive
+        stride[way] += eval::mean(r.cmp.strideLengthErrorPct) / 3.0;
+        distance[way] += std::abs(r.cmp.distanceErrorPct) / 3.0;
+      }
+    }
+    qInfo("means: stride %.2f / %.2f %%, distance %.2f / %.2f %%", stride[0], stride[1], distance[0], distance[1]);
+    for (int way = 0; way < 2; ++way) {
+      QVERIFY(stride[way] < 15.0);
+      QVERIFY(distance[way] < 10.0);
+    }
+    QVERIFY(std::abs(stride[1] - stride[0]) < 2.5);
+    QVERIFY(std::abs(distance[1] - distance[0]) < 5.5);
+  }
+
   // 50 Hz and 1000 Hz (the range): every stride found, cycle and stride length as at 100 Hz.
   void rates50And1000Hz_work() {
     for (double rateHz : {50.0, 1000.0}) {
