@@ -185,7 +185,11 @@ private slots:
     o.dropRate = 0.005;
     o.disconnectAtS = 8.0;
     o.disconnectForS = 3.0;
-    o.stallAtS = 14.0; // two seconds of silence, then the backlog at once
+    // Two seconds of silence, then the backlog at once: on the first connection, which the host
+    // opened before the stream started. After the reconnect the link is up only once the host
+    // is back, and a loaded CI machine has taken longer than the 0.6 s of real time between the
+    // reconnect and a stall placed there.
+    o.stallAtS = 4.0;
     o.stallForS = 2.0;
     o.seed = 42;
     o.linkPath = dir_.filePath("kit-b").toStdString();
@@ -217,8 +221,8 @@ private slots:
     QVERIFY(emu.emulator.counters().framesDropped.load() > 0);
     // A stall loses nothing: every sample of the stalled two seconds that was not dropped or
     // damaged on purpose is there.
-    QVERIFY(std::count_if(intact.begin(), intact.end(),
-                          [](const auto& s) { return s.index >= 1400 && s.index < 1600; }) > 190);
+    QVERIFY(std::count_if(intact.begin(), intact.end(), [](const auto& s) { return s.index >= 400 && s.index < 600; }) >
+            190);
     for (const auto& s : intact)
       QVERIFY2(kept.count(s.index), qPrintable(QString("intact sample %1 lost").arg(s.index)));
     QCOMPARE(kept.size(), intact.size());
