@@ -203,8 +203,15 @@ private slots:
     QSignalSpy errors(&live, &LiveSession::errorOccurred);
     std::size_t framesInBatches = 0;
     connect(&live, &LiveSession::batchReady, this, [&](const LiveBatch& b) { framesInBatches += b.frames.size(); });
+    QSignalSpy states(&live, &LiveSession::linkStateChanged);
+    auto connections = [&] {
+      return std::count_if(states.begin(), states.end(),
+                           [](const QList<QVariant>& a) { return a.at(0).value<LinkState>() == LinkState::Connected; });
+    };
     live.start();
     QTRY_VERIFY_WITH_TIMEOUT(emu.emulator.counters().finished.load(), 30000);
+    // A slow host may be back only after the stream has ended; the reconnect is checked below.
+    QTRY_VERIFY_WITH_TIMEOUT(connections() >= 2, 10000);
     // What is in flight arrives. A fixed wait lost the last samples when CI ran the GUI tests
     // beside this one; wait for the count instead, and let the checks below name what is missing.
     const std::size_t intactCount = emu.emulator.intactSamples().size();
