@@ -3,4 +3,6 @@ gt_add_test(NAME test_live_session SOURCES test_live_session.cpp LIBS gt_device 
 gt_add_test(NAME test_record_cli SOURCES test_record_cli.cpp LIBS gt_session gt_emulator LABELS device session TIMEOUT 120)
 add_dependencies(test_record_cli gaittracker-cli)
 # It and the GUI's live test both write the remembered port (the same settings file in test mode).
-set_tests_properties(test_live_session PROPERTIES RESOURCE_LOCK kit_settings)
+# It also runs alone: its emulator paces a link in real time at 5x speed, and beside the GUI
+# tests' software rendering on a 2-core CI machine it lost frames in 4 of 6 runs (never alone).
+set_tests_properties(test_live_session PROPERTIES RESOURCE_LOCK kit_settings RUN_SERIAL TRUE)
