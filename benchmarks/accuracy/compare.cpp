@@ -284,4 +284,148 @@ Comparison compare(const AnalysisResult& truth, const AnalysisResult& estimate) 
   return c;
 }
 
+namespace {
+
+// One foot's stances from its events, and the spans where an event is missing (two strikes or
+// two toe offs in a row), in which its contact is unknown.
+struct Contacts {
+  std::vector<std::pair<double, double>> stances, unknown;
+};
+
+Contacts contactsOf(const std::vector<GaitEvent>& events, Side side) {
+  std::vector<const GaitEvent*> mine;
+  for (const GaitEvent& e : events) {
+    if (e.side == side) mine.push_back(&e);
+  }
+  std::sort(mine.begin(), mine.end(), [](const GaitEvent* a, const GaitEvent* b) { return a->timeS < b->timeS; });
+  Contacts c;
+  double open = kNaN; // the strike of the stance in progress
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    const GaitEvent& e = *mine[i];
+    if (e.type == EventType::FootStrike) {
+      if (i == 0) c.unknown.emplace_back(-INFINITY, e.timeS); // its toe off came before the reference
+      if (std::isfinite(open)) c.unknown.emplace_back(open, e.timeS);
+      open = e.timeS;
+    } else if (std::isfinite(open)) {
+      c.stances.emplace_back(open, e.timeS);
+      open = kNaN;
+    } else if (i == 0) {
+      c.stances.emplace_back(-INFINITY, e.timeS); // standing since before the walk
+    } else {
+      c.unknown.emplace_back(mine[i - 1]->timeS, e.timeS);
+    }
+  }
+  if (std::isfinite(open)) c.stances.emplace_back(open, INFINITY); // standing after the walk
+  return c;
+}
+
+double overlapS(double a0, double a1, double b0, double b1) {
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+
+double doubleSupportOf(const Contacts& other, double strikeS, double toeOffS) {
+  for (const auto& [u0, u1] : other.unknown) {
+    if (overlapS(strikeS, toeOffS, u0, u1) > 0.0) return kNaN;
+  }
+  double both = 0.0;
+  for (const auto& [s0, s1] : other.stances) both += overlapS(strikeS, toeOffS, s0, s1);
+  return both;
+}
+
+void setTimes(Stride& s) {
+  s.cycleTimeS = s.endS - s.startS;
+  s.stanceTimeS = s.toeOffS - s.startS;
+  s.swingTimeS = s.endS - s.toeOffS;
+  s.swingRatio = s.swingTimeS / s.cycleTimeS;
+}
+
+} // namespace
+
+std::vector<Stride> stridesFromEvents(const std::vector<GaitEvent>& events, double maxCycleS) {
+  std::vector<Stride> out;
+  const PerSide<Contacts> contacts{{contactsOf(events, Side::Left), contactsOf(events, Side::Right)}};
+  for (Side side : kBothSides) {
+    std::vector<double> strikes, toeOffs;
+    for (const GaitEvent& e : events) {
+      if (e.side != side) continue;
+      (e.type == EventType::FootStrike ? strikes : toeOffs).push_back(e.timeS);
+    }
+    std::sort(strikes.begin(), strikes.end());
+    std::sort(toeOffs.begin(), toeOffs.end());
+    for (std::size_t i = 0; i + 1 < strikes.size(); ++i) {
+      Stride s;
+      s.side = side;
+      s.startS = strikes[i];
+      s.endS = strikes[i + 1];
+      if (s.endS - s.startS > maxCycleS) continue;
+      const auto first = std::upper_bound(toeOffs.begin(), toeOffs.end(), s.startS);
+      const auto last = std::lower_bound(toeOffs.begin(), toeOffs.end(), s.endS);
+      if (last - first != 1) continue;
+      s.toeOffS = *first;
+      setTimes(s);
+      s.doubleSupportS = doubleSupportOf(contacts[otherSide(side)], s.startS, s.toeOffS);
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+std::vector<Stride> shiftedStrides(const std::vector<Stride>& strides, const std::vector<GaitEvent>& events,
+                                   double footStrikeShiftS, double toeOffShiftS) {
+  std::vector<GaitEvent> shifted = events;
+  for (GaitEvent& e : shifted) e.timeS += e.type == EventType::FootStrike ? footStrikeShiftS : toeOffShiftS;
+  const PerSide<Contacts> contacts{{contactsOf(shifted, Side::Left), contactsOf(shifted, Side::Right)}};
+  std::vector<Stride> out = strides;
+  for (Stride& s : out) {
+    s.startS += footStrikeShiftS;
+    s.endS += footStrikeShiftS;
+    s.toeOffS += toeOffShiftS;
+    setTimes(s);
+    s.doubleSupportS = doubleSupportOf(contacts[otherSide(s.side)], s.startS, s.toeOffS);
+  }
+  return out;
+}
+
+StrideTiming compareStrideTiming(const std::vector<Stride>& truth, const std::vector<Stride>& estimate,
+                                 double fallbackCycleS) {
+  StrideTiming t;
+  t.truthStrides = static_cast<int>(truth.size());
+  t.estimateStrides = static_cast<int>(estimate.size());
+  std::vector<Pair> candidates;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double cycle = std::isfinite(truth[i].cycleTimeS) ? truth[i].cycleTimeS : fallbackCycleS;
+    for (std::size_t j = 0; j < estimate.size(); ++j) {
+      if (estimate[j].side != truth[i].side) continue;
+      const double d0 = std::abs(estimate[j].startS - truth[i].startS);
+      const double d1 = std::abs(estimate[j].endS - truth[i].endS);
+      if (d0 <= 0.25 * cycle && d1 <= 0.25 * cycle) candidates.push_back({i, j, d0 + d1});
+    }
+  }
+  const std::vector<Pair> pairs = greedy(candidates, truth.size(), estimate.size());
+  t.matchedStrides = static_cast<int>(pairs.size());
+  std::vector<double> tStance, eStance, tSwing, eSwing, tDs, eDs;
+  for (const Pair& p : pairs) {
+    const Stride& ts = truth[p.a];
+    const Stride& es = estimate[p.b];
+    if (!std::isfinite(ts.stanceTimeS) || !std::isfinite(es.stanceTimeS)) continue;
+    t.stanceErrorPct.push_back(100.0 * (es.stanceTimeS - ts.stanceTimeS) / ts.stanceTimeS);
+    t.swingErrorPct.push_back(100.0 * (es.swingTimeS - ts.swingTimeS) / ts.swingTimeS);
+    tStance.push_back(ts.stanceTimeS);
+    eStance.push_back(es.stanceTimeS);
+    tSwing.push_back(ts.swingTimeS);
+    eSwing.push_back(es.swingTimeS);
+    if (std::isfinite(ts.doubleSupportS) && std::isfinite(es.doubleSupportS)) {
+      t.doubleSupportErrorS.push_back(es.doubleSupportS - ts.doubleSupportS);
+      tDs.push_back(ts.doubleSupportS);
+      eDs.push_back(es.doubleSupportS);
+    }
+  }
+  if (!tStance.empty()) {
+    t.meanStanceErrorPct = 100.0 * (mean(eStance) - mean(tStance)) / mean(tStance);
+    t.meanSwingErrorPct = 100.0 * (mean(eSwing) - mean(tSwing)) / mean(tSwing);
+  }
+  if (!tDs.empty()) t.meanDoubleSupportErrorS = mean(eDs) - mean(tDs);
+  return t;
+}
+
 } // namespace gt::eval

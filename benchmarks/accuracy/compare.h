@@ -59,6 +59,33 @@ struct Comparison {
 
 Comparison compare(const AnalysisResult& truth, const AnalysisResult& estimate);
 
+// Stance, swing and double support of a reference given only as events (pressure switches), or
+// of an estimate's events shifted by timing corrections. Per side, each foot strike opens a
+// stance and the next toe off closes it; a foot's first toe off with no strike before it closes
+// a stance from standing, a last strike with none after it opens one into standing. Strides run
+// from a strike to the next strike of the same foot with exactly one toe off between them and at
+// most maxCycleS long. Double support is the stance's overlap with the other foot's stances, as
+// the pipeline defines it (core/gait/parameters.cpp); NaN where the other foot's events leave
+// its stances unknown (two strikes or two toe offs in a row: an event missing between them).
+std::vector<Stride> stridesFromEvents(const std::vector<GaitEvent>& events, double maxCycleS);
+
+// An estimate's strides with its events shifted (foot strikes by footStrikeShiftS, toe offs by
+// toeOffShiftS) and their double support recomputed from the shifted events, as above.
+std::vector<Stride> shiftedStrides(const std::vector<Stride>& strides, const std::vector<GaitEvent>& events,
+                                   double footStrikeShiftS, double toeOffShiftS);
+
+// The temporal parameters of strides matched by both foot strikes (same side, each within a
+// quarter of the reference cycle): per stride and of the recording's mean over the matched strides.
+struct StrideTiming {
+  int truthStrides = 0, estimateStrides = 0, matchedStrides = 0;
+  std::vector<double> stanceErrorPct, swingErrorPct;          // signed, (est - true) / true, per matched stride
+  std::vector<double> doubleSupportErrorS;                    // signed, per matched stride with both known
+  double meanStanceErrorPct = kNaN, meanSwingErrorPct = kNaN; // signed, of the means
+  double meanDoubleSupportErrorS = kNaN;                      // signed, of the means
+};
+StrideTiming compareStrideTiming(const std::vector<Stride>& truth, const std::vector<Stride>& estimate,
+                                 double fallbackCycleS);
+
 // Statistics of a pooled figure; NaN values are left out.
 double mean(const std::vector<double>& v);
 double percentile(std::vector<double> v, double p); // p in [0, 100], linear between ranks

@@ -3,7 +3,8 @@
 // (../shared/data/real-marzia and real-marpino-dev, against their pressure switches) and on the
 // simulator's pathological walks (against its exact truth). One table per rule: per group and
 // event type the median and p90 absolute error, the bias, recall and precision; the first and last
-// strikes found and the strides longer than 1.6 cycles. Then the constants of the chosen rule
+// strikes found and the strides longer than 1.6 cycles; stance, swing and double support per
+// stride and of each walk's mean, against the strides the switches' events make. Then the constants of the chosen rule
 // (for ours: the toe-off rise fraction, the foot-strike window, the impact window, the timing
 // corrections), chosen leaving one subject out, with training and held-out errors.
 //
@@ -43,6 +44,9 @@ struct Walk {
   Recording recording;
   std::vector<GaitEvent> truth;
   std::vector<Stride> truthStrides;
+  // The reference strides for stance, swing and double support: the simulator's, or built from
+  // the switches' events (eval::stridesFromEvents, at most 1.6 of the walk's cycles long).
+  std::vector<Stride> refStrides;
   double lo = -1e300, hi = 1e300; // estimated events counted within
   double cycleS = 1.1;
   double hipWidthM = kNaN;
@@ -58,6 +62,10 @@ struct Score {
   // strides longer than 1.6 reference cycles (two strides merged into one).
   int endStrikes = 0, endStrikesFound = 0, strides = 0, longStrides = 0;
   bool failed = false;
+  // For the temporal parameters: the strides found within the judged interval and every event
+  // found (the other foot's stances around a stride), and the reference strides.
+  std::vector<Stride> estStrides, refStrides;
+  std::vector<GaitEvent> estEvents;
 };
 
 std::string fmt(double v, int d = 1) {
@@ -133,6 +141,7 @@ std::optional<Walk> readWalk(const fs::path& csv, const std::string& dataset) {
     w.lo = first - 0.25 * w.cycleS;
     w.hi = last + 0.25 * w.cycleS;
   }
+  w.refStrides = eval::stridesFromEvents(w.truth, 1.6 * w.cycleS);
   return w;
 }
 
@@ -185,6 +194,7 @@ std::vector<Walk> simulatedWalks() {
     w.recording = std::move(run.recording);
     w.truth = run.truth.events;
     w.truthStrides = run.truth.strides;
+    w.refStrides = run.truth.strides;
     w.simTruth = run.truth;
     w.hipWidthM = sc.body.hipWidthM;
     const sim::PatternKind k = sc.gait.kind;
@@ -227,8 +237,11 @@ Score score(const Walk& w, const PipelineParams& base) {
         if (strikes.size() == 1) break;
       }
     }
+    s.refStrides = w.refStrides;
+    s.estEvents = est.events;
     for (const Stride& st : est.strides) {
       if (!(st.startS >= w.lo && st.endS <= w.hi)) continue;
+      s.estStrides.push_back(st);
       ++s.strides;
       if (st.endS - st.startS > 1.6 * w.cycleS) ++s.longStrides;
     }
@@ -256,9 +269,14 @@ struct Pool {
   std::array<std::vector<double>, 2> errMs;
   std::array<int, 2> truthN{0, 0}, estN{0, 0};
   int walks = 0, failed = 0, truthStrides = 0, matchedStrides = 0, estimateStrides = 0;
+  // Stance and swing (%), double support (ms), signed: per matched stride, and of each walk's
+  // means over its matched strides.
+  std::vector<double> stancePct, swingPct, doubleSupportMs, walkStancePct, walkSwingPct, walkDoubleSupportMs;
+  int timingRef = 0, timingMatched = 0;
   void add(const Score& s, std::array<double, 2> shiftMs = {0.0, 0.0}) {
     ++walks;
     if (s.failed) ++failed;
+    addTiming(s, shiftMs);
     for (int k = 0; k < 2; ++k) {
       for (double e : s.errMs[k]) errMs[k].push_back(e + shiftMs[k]);
       truthN[k] += s.truthN[k];
@@ -267,6 +285,20 @@ struct Pool {
     truthStrides += s.truthStrides;
     matchedStrides += s.matchedStrides;
     estimateStrides += s.estimateStrides;
+  }
+  void addTiming(const Score& s, std::array<double, 2> shiftMs) {
+    if (s.failed) return;
+    const std::vector<Stride> est =
+        eval::shiftedStrides(s.estStrides, s.estEvents, shiftMs[0] / 1000.0, shiftMs[1] / 1000.0);
+    const eval::StrideTiming t = eval::compareStrideTiming(s.refStrides, est, 1.1);
+    timingRef += t.truthStrides;
+    timingMatched += t.matchedStrides;
+    stancePct.insert(stancePct.end(), t.stanceErrorPct.begin(), t.stanceErrorPct.end());
+    swingPct.insert(swingPct.end(), t.swingErrorPct.begin(), t.swingErrorPct.end());
+    for (double e : t.doubleSupportErrorS) doubleSupportMs.push_back(1000.0 * e);
+    if (std::isfinite(t.meanStanceErrorPct)) walkStancePct.push_back(t.meanStanceErrorPct);
+    if (std::isfinite(t.meanSwingErrorPct)) walkSwingPct.push_back(t.meanSwingErrorPct);
+    if (std::isfinite(t.meanDoubleSupportErrorS)) walkDoubleSupportMs.push_back(1000.0 * t.meanDoubleSupportErrorS);
   }
 };
 
@@ -292,6 +324,33 @@ void printPool(const std::string& rule, const std::string& group, const Pool& p)
               << fmt(p.truthN[k] ? 100.0 * n / p.truthN[k] : kNaN) << " | "
               << fmt(p.estN[k] ? 100.0 * n / p.estN[k] : kNaN) << " |\n";
   }
+}
+
+// "mean abs / bias" of signed errors.
+std::string absAndBias(const std::vector<double>& signedErr) {
+  std::vector<double> absErr;
+  for (double e : signedErr) absErr.push_back(std::abs(e));
+  return fmt(eval::mean(absErr)) + " / " + fmt(eval::mean(signedErr));
+}
+
+void printTimingHeader() {
+  std::cout << "| rule | group (walks) | strides matched | stance, of the mean (%) | stance, per stride (%) | "
+               "swing, of the mean (%) | swing, per stride (%) | double support, of the mean (ms) | double "
+               "support, per stride (ms) | double support p90 (ms) | target |\n"
+               "|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+// Issue 11's targets: stance and swing of the mean within 2 %, per stride within 4 %, double
+// support within 10 ms per stride; the disability walks are reported without one.
+void printTiming(const std::string& rule, const std::string& group, const Pool& p) {
+  std::vector<double> dsAbs;
+  for (double e : p.doubleSupportMs) dsAbs.push_back(std::abs(e));
+  std::cout << "| " << rule << " | " << group << " (" << p.walks << ") | " << p.timingMatched << " of " << p.timingRef
+            << " | " << absAndBias(p.walkStancePct) << " | " << absAndBias(p.stancePct) << " | "
+            << absAndBias(p.walkSwingPct) << " | " << absAndBias(p.swingPct) << " | "
+            << absAndBias(p.walkDoubleSupportMs) << " | " << absAndBias(p.doubleSupportMs) << " | "
+            << fmt(eval::percentile(dsAbs, 90)) << " | "
+            << (group == "disability" ? "report" : "mean 2 %, stride 4 %, double support 10 ms") << " |\n";
 }
 
 int usage(const std::string& m) {
@@ -366,8 +425,18 @@ int main(int argc, char** argv) {
       std::cout << w.name << " walking " << w.lo + 0.5 << ".." << w.hi - 0.5 << " s, cycle " << w.cycleS << " s\n";
       std::vector<std::pair<double, std::string>> rows;
       for (const Interval& b : est.walkingBouts) std::cout << "bout " << b.startS << ".." << b.endS << "\n";
-      for (const Stride& st : est.strides)
+      // The stride's double support as the pipeline gives it and as the benchmark recomputes it
+      // from the found events (eval::shiftedStrides), which the timing tables judge.
+      const std::vector<Stride> recomputed = eval::shiftedStrides(est.strides, est.events, 0.0, 0.0);
+      for (std::size_t i = 0; i < est.strides.size(); ++i) {
+        const Stride& st = est.strides[i];
         std::cout << "stride " << (st.side == Side::Left ? "L " : "R ") << fmt(st.startS, 3) << ".." << fmt(st.endS, 3)
+                  << " TO " << fmt(st.toeOffS, 3) << " double support " << fmt(st.doubleSupportS, 3) << " (from events "
+                  << fmt(recomputed[i].doubleSupportS, 3) << ")\n";
+      }
+      for (const Stride& st : w.refStrides)
+        std::cout << "reference stride " << (st.side == Side::Left ? "L " : "R ") << fmt(st.startS, 3) << ".."
+                  << fmt(st.endS, 3) << " TO " << fmt(st.toeOffS, 3) << " double support " << fmt(st.doubleSupportS, 3)
                   << "\n";
       for (const GaitEvent& e : w.truth)
         rows.emplace_back(e.timeS, std::string("truth ") + (e.side == Side::Left ? "L " : "R ") +
@@ -423,6 +492,18 @@ int main(int argc, char** argv) {
         if (inGroup(walks[i], g)) p.add(scores[v][i]);
       }
       if (p.walks) printPool(variants[v].name, g, p);
+    }
+  }
+  std::cout << "\nStance, swing and double support of the strides matched by both foot strikes (mean abs / bias; "
+               "of the mean: each walk's means over its matched strides, mean abs / bias over the walks).\n\n";
+  printTimingHeader();
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    for (const std::string& g : kGroups) {
+      Pool p;
+      for (std::size_t i = 0; i < walks.size(); ++i) {
+        if (inGroup(walks[i], g)) p.add(scores[v][i]);
+      }
+      if (p.walks) printTiming(variants[v].name, g, p);
     }
   }
   std::cout << "\n| rule | group | first and last foot strikes found | strides | longer than 1.6 cycles |\n"
@@ -594,10 +675,20 @@ int main(int argc, char** argv) {
   for (const std::string& g : kGroups) {
     if (heldOut.count(g)) printPool(choose + ", LOSO", g, heldOut[g]);
   }
+  std::cout << "\n";
+  printTimingHeader();
+  for (const std::string& g : kGroups) {
+    if (heldOut.count(g)) printTiming(choose + ", LOSO", g, heldOut[g]);
+  }
   std::cout << "\n#### Training (every fold's training subjects, pooled over the folds)\n\n";
   printHeader();
   for (const std::string& g : kGroups) {
     if (training.count(g)) printPool(choose + ", LOSO", g, training[g]);
+  }
+  std::cout << "\n";
+  printTimingHeader();
+  for (const std::string& g : kGroups) {
+    if (training.count(g)) printTiming(choose + ", LOSO", g, training[g]);
   }
   return 0;
 }
