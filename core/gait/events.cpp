@@ -2,9 +2,11 @@
 #include "core/gait/events.h"
 #include "core/gait/event_detectors.h"
 #include "core/gait/math.h"
+#include "core/gait/strides.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace gt {
@@ -107,18 +109,22 @@ double estimateCycleS(const std::vector<double>& thighPitchRad, const std::vecto
 
 namespace {
 
-// Swing peaks: local maxima of the forward rate while walking, above a share of the typical
-// peak, greedy by height with one swing per half cycle at most; in time order.
-std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateRadS, const std::vector<bool>& walking,
-                                         double cycleSamples, const EventParams& params, std::size_t begin,
-                                         std::size_t end) {
-  // Candidate swings: local maxima of the forward rate while walking.
+// Candidate swings: local maxima of the forward rate while walking.
+std::vector<std::size_t> swingCandidates(const std::vector<double>& lateralRateRadS, const std::vector<bool>& walking,
+                                         const EventParams& params, std::size_t begin, std::size_t end) {
   std::vector<std::size_t> candidates;
   for (std::size_t k : localMaxima(lateralRateRadS, begin, end)) {
     if (walking[k] && lateralRateRadS[k] > params.minSwingPeakRadS) candidates.push_back(k);
   }
-  if (candidates.empty()) return {};
-  // The typical swing peak: the median of the largest ones, as many as there are cycles.
+  return candidates;
+}
+
+// The typical swing peak: the median of the largest candidates, as many as there are cycles.
+// NaN without candidates.
+double typicalSwingPeakRadS(const std::vector<double>& lateralRateRadS, const std::vector<bool>& walking,
+                            double cycleSamples, const EventParams& params, std::size_t begin, std::size_t end) {
+  const std::vector<std::size_t> candidates = swingCandidates(lateralRateRadS, walking, params, begin, end);
+  if (candidates.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::size_t walkingSamples = 0;
   for (std::size_t k = begin; k < end; ++k) walkingSamples += walking[k] ? 1 : 0;
   const auto expected =
@@ -127,7 +133,15 @@ std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateR
   for (std::size_t k : candidates) heights.push_back(lateralRateRadS[k]);
   std::sort(heights.begin(), heights.end(), std::greater<>());
   heights.resize(std::min(heights.size(), expected));
-  const double threshold = std::max(params.minSwingPeakRadS, params.swingPeakFraction * median(heights));
+  return median(heights);
+}
+
+// Swing peaks: local maxima of the forward rate while walking, above `threshold` (a share of
+// the typical peak), greedy by height with one swing per half cycle at most; in time order.
+std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateRadS, const std::vector<bool>& walking,
+                                         double cycleSamples, double threshold, const EventParams& params,
+                                         std::size_t begin, std::size_t end) {
+  const std::vector<std::size_t> candidates = swingCandidates(lateralRateRadS, walking, params, begin, end);
   // Greedy by height: one swing per half cycle at most.
   std::vector<std::size_t> byHeight;
   for (std::size_t k : candidates) {
@@ -145,6 +159,61 @@ std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateR
   }
   std::sort(peaks.begin(), peaks.end());
   return peaks;
+}
+
+// Motions of the shank that gave no stride. Within a cycle of walking and outside the measured
+// swings (from 0.3 cycle before each toe off to 0.3 cycle after its foot strike: the push-off and
+// the loading response rotate the shank too), every local extreme of the rate beyond a share of
+// the typical swing peak (forward a tenth, backward a quarter), one per half cycle, with what it
+// most likely was.
+std::vector<MissedStep> unexplainedMotion(const std::vector<double>& rate, const std::vector<bool>& walking,
+                                          const std::vector<std::pair<double, double>>& explained, double typical,
+                                          double threshold, double cycleSamples, std::size_t begin, std::size_t end) {
+  const auto cycle = static_cast<std::size_t>(cycleSamples);
+  std::vector<bool> open(end, false); // near walking and not explained
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!walking[k]) continue;
+    for (std::size_t i = k >= begin + cycle ? k - cycle : begin; i < std::min(end, k + cycle + 1); ++i) open[i] = true;
+    k = std::min(end, k + cycle); // the next walking frames widen from here on
+  }
+  const auto close = [&](double lo, double hi) {
+    for (auto k = static_cast<std::size_t>(std::max(0.0, lo)); k < end && static_cast<double>(k) <= hi; ++k)
+      open[k] = false;
+  };
+  for (std::size_t i = 0; i < explained.size(); ++i) {
+    const auto [a, b] = explained[i];
+    close(a - 0.3 * cycleSamples, b + 0.3 * cycleSamples);
+    // Between two strikes at most 1.6 cycles apart nothing is missing: the shank's rotation in
+    // a long stance (slowing down) is not a step.
+    if (i + 1 < explained.size() && explained[i + 1].second - b <= 1.6 * cycleSamples) close(b, explained[i + 1].first);
+  }
+  std::vector<std::size_t> byLevel;
+  for (std::size_t k = begin + 1; k + 1 < end; ++k) {
+    const double v = std::abs(rate[k]);
+    // A closing step beside the other foot may turn the shank forward by a tenth of a stride's
+    // swing; backwards, the other leg's last steps turn it by up to a fifth.
+    const double level = (rate[k] > 0.0 ? 0.1 : 0.25) * typical;
+    if (open[k] && v >= level && v >= std::abs(rate[k - 1]) && v > std::abs(rate[k + 1])) byLevel.push_back(k);
+  }
+  std::sort(byLevel.begin(), byLevel.end(),
+            [&](std::size_t a, std::size_t b) { return std::abs(rate[a]) > std::abs(rate[b]); });
+  std::vector<MissedStep> out;
+  for (std::size_t k : byLevel) {
+    const auto pos = static_cast<double>(k);
+    if (std::any_of(out.begin(), out.end(),
+                    [&](const MissedStep& m) { return std::abs(m.position - pos) < 0.5 * cycleSamples; }))
+      continue;
+    std::string_view reason = "a swing within half a cycle of a larger one";
+    if (rate[k] < 0.0)
+      reason = "the shank rotated backwards: a step back or to the side, not a stride forward";
+    else if (!walking[k])
+      reason = "a swing outside the walking bout (the shanks moved too little around it to count as walking)";
+    else if (rate[k] < threshold)
+      reason = "a swing smaller than a stride's (a shuffle or an aborted step)";
+    out.push_back(MissedStep{pos, reason});
+  }
+  std::sort(out.begin(), out.end(), [](const MissedStep& a, const MissedStep& b) { return a.position < b.position; });
+  return out;
 }
 
 struct FoundEvent {
@@ -237,7 +306,12 @@ SideEventPositions oursShankEvents(const std::vector<double>& lateralRateRadS, c
   end = std::min({end, lateralRateRadS.size(), walking.size()});
   if (begin >= end || !(cycleS > 0.0)) return out;
   const double cycleSamples = cycleS * rateHz;
-  const std::vector<std::size_t> peaks = shankSwingPeaks(lateralRateRadS, walking, cycleSamples, params, begin, end);
+  const double typical = typicalSwingPeakRadS(lateralRateRadS, walking, cycleSamples, params, begin, end);
+  if (!std::isfinite(typical)) return out;
+  const double threshold = std::max(params.minSwingPeakRadS, params.swingPeakFraction * typical);
+  const std::vector<std::size_t> peaks =
+      shankSwingPeaks(lateralRateRadS, walking, cycleSamples, threshold, params, begin, end);
+  std::vector<std::pair<double, double>> explained; // the swings measured or reported, toe off to foot strike
   const auto toSearch = static_cast<std::size_t>(params.toeOffSearchCycles * cycleSamples);
   const auto fsSearch = static_cast<std::size_t>(params.footStrikeSearchCycles * cycleSamples);
   for (std::size_t i = 0; i < peaks.size(); ++i) {
@@ -248,23 +322,53 @@ SideEventPositions oursShankEvents(const std::vector<double>& lateralRateRadS, c
     const FoundEvent to = toeOffBefore(lateralRateRadS, p, toLo, params);
     const std::size_t fsHi = std::min(next, p + fsSearch + 1);
     const FoundEvent fs = footStrikeAfter(lateralRateRadS, accNormMs2, p, fsHi, end, rateHz, params);
-    if (to.found && (to.sample > toLo || toLo == prev)) {
+    const bool toFound = to.found && (to.sample > toLo || toLo == prev);
+    if (toFound) {
       out.toeOff.push_back(to.position);
       toeOffTroughs.push_back(TroughEvent{p, to.sample, toLo, p});
+    } else {
+      out.missed.push_back(MissedStep{static_cast<double>(p), "no toe off found before the swing"});
     }
     if (fs.found) {
       out.footStrike.push_back(fs.position);
       footStrikeTroughs.push_back(
           TroughEvent{p, fs.sample, p + 1, std::min(fsHi, fs.sample + footStrikeRivalSamples(rateHz))});
+    } else {
+      out.missed.push_back(MissedStep{static_cast<double>(p), "no foot strike found after the swing"});
     }
+    explained.emplace_back(toFound ? static_cast<double>(to.sample) : static_cast<double>(toLo),
+                           fs.found ? static_cast<double>(fs.sample) : static_cast<double>(fsHi));
     out.swingPeak.push_back(static_cast<double>(p));
   }
   out.toeOffConfidence = troughConfidences(lateralRateRadS, toeOffTroughs, rateHz);
   out.footStrikeConfidence = troughConfidences(lateralRateRadS, footStrikeTroughs, rateHz);
+  for (const MissedStep& m :
+       unexplainedMotion(lateralRateRadS, walking, explained, typical, threshold, cycleSamples, begin, end))
+    out.missed.push_back(m);
+  std::sort(out.missed.begin(), out.missed.end(),
+            [](const MissedStep& a, const MissedStep& b) { return a.position < b.position; });
   return out;
 }
 
 } // namespace
+
+std::vector<std::string> missedStepWarnings(const PerSide<SideEventPositions>& events,
+                                            const std::vector<double>& timeS) {
+  std::vector<std::pair<double, std::string>> rows;
+  for (Side side : kBothSides) {
+    for (const MissedStep& m : events[side].missed) {
+      const double t = timeAtPosition(timeS, m.position);
+      char at[32];
+      std::snprintf(at, sizeof at, "%.1f", t);
+      rows.emplace_back(t, std::string(side == Side::Left ? "left" : "right") + " leg: a step at " + at +
+                               " s gave no stride: " + std::string(m.reason));
+    }
+  }
+  std::sort(rows.begin(), rows.end());
+  std::vector<std::string> out;
+  for (auto& [t, text] : rows) out.push_back(std::move(text));
+  return out;
+}
 
 std::string_view shankEventRuleName(ShankEventRule r) {
   switch (r) {

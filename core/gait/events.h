@@ -6,6 +6,7 @@
 #include "core/gait/types.h"
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -76,6 +77,13 @@ std::vector<bool> detectWalking(const std::vector<double>& leftShankRateNormRadS
 double estimateCycleS(const std::vector<double>& thighPitchRad, const std::vector<bool>& walking, double rateHz,
                       const EventParams& params);
 
+// A motion of a shank near walking that gave no stride, and why (issue 11 item 2: a step is
+// found, or reported as not found with a reason, never merged into a double-length stride).
+struct MissedStep {
+  double position = 0.0;   // fractional frame of the motion's largest rate
+  std::string_view reason; // static text
+};
+
 struct SideEventPositions {
   std::vector<double> toeOff;     // fractional frame positions, ascending
   std::vector<double> footStrike; // fractional frame positions, ascending
@@ -85,7 +93,13 @@ struct SideEventPositions {
   // far the chosen trough stands out from any rival trough in its search window.
   std::vector<double> toeOffConfidence;
   std::vector<double> footStrikeConfidence;
+  std::vector<MissedStep> missed; // our rule only
 };
+
+// One warning per missed step of either leg, in time order: "left leg: a step at 37.4 s gave no
+// stride: ..." (timeS: the frames' times).
+std::vector<std::string> missedStepWarnings(const PerSide<SideEventPositions>& events,
+                                            const std::vector<double>& timeS);
 
 // The shank-gyroscope rules on one leg: `lateralRateRadS` is the shank's rate about the
 // subject's right (positive when the foot swings forward), over frames [begin, end).

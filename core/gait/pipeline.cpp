@@ -109,6 +109,7 @@ PerSide<SideEventPositions> detectEvents(const Tracked& tr, const std::vector<Ei
       out.footStrike = detectShankHeightFootStrikes(vertical, out.toeOff, rate, params.events.subSampleTiming);
     }
     out.swingPeak = gyroEvents.swingPeak;
+    out.missed = gyroEvents.missed;
   }
   return ev;
 }
@@ -211,6 +212,8 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   const PerSide<SideEventPositions> ev =
       detectEvents(tr, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, rate, params);
   result.events = eventsInTimeOrder(ev, f.timeS());
+  const std::vector<std::string> missed = missedStepWarnings(ev, f.timeS());
+  result.warnings.insert(result.warnings.end(), missed.begin(), missed.end());
   const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, leverArms, sp);
   const HipWidth hip = chooseHipWidth(params.subject, sp);
   result.hipWidthM = hip.widthM;
