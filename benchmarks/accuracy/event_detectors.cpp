@@ -10,7 +10,7 @@
 //
 //   event_detectors [--data DIR] [--no-sim] [--choose RULE] [--set NAME=VALUE]... [--dump WALK]
 //
-// --set tries an events parameter on the default (fs_search, to_search, rise, swing_fraction,
+// --set tries an events parameter on the default (fs_search, to_search, rise, rise_abs, swing_fraction,
 // impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr); --dump prints
 // one walk's reference and found events (e.g. "dev/walk08", "sim/normal 0.2 m/s").
 #include "benchmarks/accuracy/compare.h"
@@ -387,6 +387,8 @@ int main(int argc, char** argv) {
         e.toeOffSearchCycles = value;
       else if (key == "rise")
         e.toeOffRiseFraction = value;
+      else if (key == "rise_abs")
+        e.toeOffRiseRadS = value;
       else if (key == "swing_fraction")
         e.swingPeakFraction = value;
       else if (key == "impact_after")
@@ -462,6 +464,7 @@ int main(int argc, char** argv) {
     before.events.toeOffSearchCycles = 0.4;
     before.events.footStrikeSearchCycles = 0.3;
     before.events.toeOffRiseFraction = 0.05;
+    before.events.toeOffRiseRadS = 0.0;
     before.events.impactSearchAfterS = 0.10;
     before.events.toeOffCorrectionS = 0.0;
     before.events.footStrikeCorrectionS = 0.0;
@@ -572,17 +575,21 @@ int main(int argc, char** argv) {
       return ours ? choices : std::vector<double>{single};
     };
     for (double rise : values({0.03, 0.05, 0.08}, base.events.toeOffRiseFraction)) {
-      for (double fsSearch : values({0.3, 0.45}, base.events.footStrikeSearchCycles)) {
-        for (double impactAfter : values({0.10, 0.14}, base.events.impactSearchAfterS)) {
-          Candidate c;
-          c.params = base;
-          c.params.events.toeOffRiseFraction = rise;
-          c.params.events.footStrikeSearchCycles = fsSearch;
-          c.params.events.impactSearchAfterS = impactAfter;
-          c.name = std::string(shankEventRuleName(base.events.rule)) + " rise " + fmt(rise, 2) + ", FS search " +
-                   fmt(fsSearch, 2) + " cycle, impact within " + fmt(1000.0 * impactAfter, 0) + " ms";
-          for (const Walk& w : walks) c.scores.push_back(w.simulated ? Score{} : score(w, c.params));
-          grid.push_back(std::move(c));
+      for (double riseAbs : values({0.0, 0.15, 0.3}, base.events.toeOffRiseRadS)) {
+        for (double fsSearch : values({0.3, 0.45}, base.events.footStrikeSearchCycles)) {
+          for (double impactAfter : values({0.10, 0.14}, base.events.impactSearchAfterS)) {
+            Candidate c;
+            c.params = base;
+            c.params.events.toeOffRiseFraction = rise;
+            c.params.events.toeOffRiseRadS = riseAbs;
+            c.params.events.footStrikeSearchCycles = fsSearch;
+            c.params.events.impactSearchAfterS = impactAfter;
+            c.name = std::string(shankEventRuleName(base.events.rule)) + " rise " + fmt(rise, 2) + " or " +
+                     fmt(riseAbs, 2) + " rad/s, FS search " + fmt(fsSearch, 2) + " cycle, impact within " +
+                     fmt(1000.0 * impactAfter, 0) + " ms";
+            for (const Walk& w : walks) c.scores.push_back(w.simulated ? Score{} : score(w, c.params));
+            grid.push_back(std::move(c));
+          }
         }
       }
     }

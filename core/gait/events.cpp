@@ -236,8 +236,10 @@ FoundEvent toeOffBefore(const std::vector<double>& lateralRateRadS, std::size_t 
     if (lateralRateRadS[k] <= deepLevel) to = k;
   }
   double toPos = refine(lateralRateRadS, to, params.subSampleTiming);
-  if (params.toeOffRiseFraction > 0.0 && to < p) {
-    const double level = lateralRateRadS[to] + params.toeOffRiseFraction * (lateralRateRadS[p] - lateralRateRadS[to]);
+  if ((params.toeOffRiseFraction > 0.0 || params.toeOffRiseRadS > 0.0) && to < p) {
+    const double level =
+        lateralRateRadS[to] +
+        std::max(params.toeOffRiseRadS, params.toeOffRiseFraction * (lateralRateRadS[p] - lateralRateRadS[to]));
     std::size_t k = p;
     while (k > to && lateralRateRadS[k - 1] >= level) --k; // k: first sample of the final rise above the level
     if (k > to) {

@@ -39,9 +39,9 @@ struct EventParams {
   // real walks (benchmarks/accuracy/event_detectors.cpp prints training and held-out errors).
   // Fitted on all 17 subjects of real-marzia and real-marpino-dev, each subject weighing the
   // same (the disability walks excluded: their switches are unreliable), with the rise fraction
-  // below; the leave-one-subject-out folds give -7.5..-8.4 ms (FS) and +7.9..+10.6 ms (TO),
-  // docs/accuracy.md.
-  double toeOffCorrectionS = 0.0092;
+  // below; the leave-one-subject-out folds give -7.5..-8.4 ms (FS) and +5.8..+7.0 ms (TO) with
+  // the toe off's 0.3 rad/s rise (third round, docs/accuracy.md).
+  double toeOffCorrectionS = 0.0064;
   double footStrikeCorrectionS = -0.0080;
   double tau = 2.0 / 3.0; // the paper's search window, as a fraction of the cycle time
   ToeOffMethod toeOff = ToeOffMethod::ShankGyro;
@@ -64,6 +64,10 @@ struct EventParams {
   // fraction of the trough-to-peak amplitude. The trough is flat within noise, so its deepest
   // sample wanders; the rise is steep and well defined. 0 takes the deepest sample (Aminian).
   double toeOffRiseFraction = 0.03; // chosen leaving one subject out (issue 11)
+  // ... and at least this much above the trough (rad/s): a fraction of a small, slow swing's
+  // amplitude is reached while the foot still pushes off (elderly walkers), of a fast swing's a
+  // little late. 0: the fraction alone.
+  double toeOffRiseRadS = 0.3; // chosen leaving one subject out: every fold takes 0.3 of {0, 0.15, 0.3}
 };
 
 // Walking frames: the RMS of the two shanks' rates over one second exceeds walkingRateRadS,

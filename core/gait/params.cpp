@@ -22,6 +22,7 @@ PipelineParams PipelineParams::paper() {
   p.events.subSampleTiming = false;
   p.events.refineFootStrikeByImpact = false;
   p.events.toeOffRiseFraction = 0.0;
+  p.events.toeOffRiseRadS = 0.0;
   p.spatial.zeroVelocity = ZeroVelocityModel::PaperStill;
   p.spatial.kneeAngle = KneeAngleMethod::SagittalDifference;
   p.spatial.priorRatioSd = 0.0; // plain least squares
