@@ -56,6 +56,7 @@ struct Walk {
 // Per walk and rule: the signed errors (estimate minus truth, ms) and the counts, per event type.
 struct Score {
   std::array<std::vector<double>, 2> errMs;
+  std::array<PerSide<std::vector<double>>, 2> footErrMs; // the same errors, per foot
   std::array<int, 2> truthN{0, 0}, estN{0, 0};
   int truthStrides = 0, matchedStrides = 0, estimateStrides = 0;
   // Issue 11 item 2: the walk's first and last reference foot strikes (per side) found, and
@@ -220,6 +221,15 @@ Score score(const Walk& w, const PipelineParams& base) {
       for (double e : m.signedErrorS) s.errMs[k].push_back(1000.0 * e);
       s.truthN[k] = m.truthCount;
       s.estN[k] = m.estimateCount;
+      for (const Side side : kBothSides) {
+        std::vector<GaitEvent> truthSide, estSide;
+        for (const GaitEvent& e : w.truth)
+          if (e.side == side) truthSide.push_back(e);
+        for (const GaitEvent& e : events)
+          if (e.side == side) estSide.push_back(e);
+        for (double e : eval::matchEvents(truthSide, estSide, type, w.cycleS, w.truthStrides).signedErrorS)
+          s.footErrMs[k][side].push_back(1000.0 * e);
+      }
     }
     for (const Side side : kBothSides) {
       std::vector<double> strikes;
@@ -351,6 +361,34 @@ void printTiming(const std::string& rule, const std::string& group, const Pool& 
             << absAndBias(p.walkDoubleSupportMs) << " | " << absAndBias(p.doubleSupportMs) << " | "
             << fmt(eval::percentile(dsAbs, 90)) << " | "
             << (group == "disability" ? "report" : "mean 2 %, stride 4 %, double support 10 ms") << " |\n";
+}
+
+// How much of the error is a constant offset of each foot (the switch's place under the sole,
+// its threshold, the shoe): per foot with at least two matched events, its median signed error;
+// then the spread of those offsets over the feet, and the errors' scatter about their own foot's
+// offset.
+void printFootOffsets(const std::string& rule, const std::string& group, const std::vector<const Score*>& scores) {
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> offsets, within;
+    for (const Score* s : scores) {
+      for (const Side side : kBothSides) {
+        const std::vector<double>& e = s->footErrMs[k][side];
+        if (e.size() < 2) continue;
+        const double m = eval::median(e);
+        offsets.push_back(m);
+        for (double x : e) within.push_back(std::abs(x - m));
+      }
+    }
+    if (offsets.empty()) continue;
+    double sq = 0.0;
+    for (double o : offsets) sq += (o - eval::mean(offsets)) * (o - eval::mean(offsets));
+    std::cout << "| " << rule << " | " << group << " | " << (k == 0 ? "foot strike" : "toe off") << " | "
+              << offsets.size() << " | " << fmt(eval::median(offsets)) << " | "
+              << fmt(std::sqrt(sq / static_cast<double>(offsets.size()))) << " | "
+              << fmt(*std::min_element(offsets.begin(), offsets.end()), 0) << " .. "
+              << fmt(*std::max_element(offsets.begin(), offsets.end()), 0) << " | " << fmt(eval::median(within))
+              << " | " << fmt(eval::percentile(within, 90)) << " |\n";
+  }
 }
 
 int usage(const std::string& m) {
@@ -508,6 +546,17 @@ int main(int argc, char** argv) {
       }
       if (p.walks) printTiming(variants[v].name, g, p);
     }
+  }
+  std::cout << "\nEach foot's own offset (median signed error of its events) and the scatter about it, the "
+               "default rule:\n\n| rule | group | event | feet | offset median (ms) | offset SD (ms) | offset "
+               "range (ms) | about the foot's offset: median abs (ms) | p90 abs (ms) |\n"
+               "|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& g : kGroups) {
+    std::vector<const Score*> in;
+    for (std::size_t i = 0; i < walks.size(); ++i) {
+      if (inGroup(walks[i], g)) in.push_back(&scores.back()[i]);
+    }
+    if (!in.empty()) printFootOffsets(variants.back().name, g, in);
   }
   std::cout << "\n| rule | group | first and last foot strikes found | strides | longer than 1.6 cycles |\n"
                "|---|---|---|---|---|\n";
