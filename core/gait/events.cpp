@@ -171,10 +171,9 @@ std::vector<MissedStep> unexplainedMotion(const std::vector<double>& rate, const
                                           double threshold, double cycleSamples, std::size_t begin, std::size_t end) {
   const auto cycle = static_cast<std::size_t>(cycleSamples);
   std::vector<bool> open(end, false); // near walking and not explained
-  for (std::size_t k = begin; k < end; ++k) {
-    if (!walking[k]) continue;
-    for (std::size_t i = k >= begin + cycle ? k - cycle : begin; i < std::min(end, k + cycle + 1); ++i) open[i] = true;
-    k = std::min(end, k + cycle); // the next walking frames widen from here on
+  for (const auto& [b, e] : runsOf(walking)) {
+    if (e <= begin || b >= end) continue;
+    for (std::size_t i = b >= begin + cycle ? b - cycle : begin; i < std::min(end, e + cycle); ++i) open[i] = true;
   }
   const auto close = [&](double lo, double hi) {
     for (auto k = static_cast<std::size_t>(std::max(0.0, lo)); k < end && static_cast<double>(k) <= hi; ++k)
@@ -195,8 +194,12 @@ std::vector<MissedStep> unexplainedMotion(const std::vector<double>& rate, const
     const double level = (rate[k] > 0.0 ? 0.1 : 0.25) * typical;
     if (open[k] && v >= level && v >= std::abs(rate[k - 1]) && v > std::abs(rate[k + 1])) byLevel.push_back(k);
   }
-  std::sort(byLevel.begin(), byLevel.end(),
-            [&](std::size_t a, std::size_t b) { return std::abs(rate[a]) > std::abs(rate[b]); });
+  // Forward turns first: a swing's own push-off turns the shank backwards just before it, and
+  // names no backward step.
+  std::sort(byLevel.begin(), byLevel.end(), [&](std::size_t a, std::size_t b) {
+    if ((rate[a] > 0.0) != (rate[b] > 0.0)) return rate[a] > 0.0;
+    return std::abs(rate[a]) > std::abs(rate[b]);
+  });
   std::vector<MissedStep> out;
   for (std::size_t k : byLevel) {
     const auto pos = static_cast<double>(k);
