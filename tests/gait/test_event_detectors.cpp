@@ -147,6 +147,28 @@ private slots:
       if (cycleOf(ev.toeOff[i]) == 4) QVERIFY2(ev.toeOffConfidence[i] < 0.5, "damaged swing's toe off");
     }
   }
+
+  // Issue 11 item 2: an aborted swing (cycle 4 reaching 40 % of the swing, 0.6 rad/s forward
+  // against the others' 5 rad/s, below the 35 % that makes a stride) is reported as missed with
+  // the reason, and nothing else is: a clean walk reports nothing.
+  void abortedSwing_reportedAsMissed() {
+    EventParams p;
+    const Walk clean = walk(-1, -1);
+    QVERIFY(detectShankGyroEvents(clean.rate, clean.accNorm, clean.walking, kCycleS, kRate, p, 0, clean.rate.size())
+                .missed.empty());
+    Walk w = walk(-1, -1);
+    for (std::size_t k = 0; k < w.rate.size(); ++k) {
+      const double t = static_cast<double>(k) / kRate - kStartS;
+      if (t >= 4 * kCycleS && t < 5 * kCycleS) w.rate[k] = shankRate(std::fmod(t, kCycleS) / kCycleS, 0.4);
+    }
+    const SideEventPositions ev =
+        detectShankGyroEvents(w.rate, w.accNorm, w.walking, kCycleS, kRate, p, 0, w.rate.size());
+    QCOMPARE(ev.missed.size(), std::size_t(1));
+    QCOMPARE(cycleOf(ev.missed.front().position), 4);
+    QVERIFY2(ev.missed.front().reason.find("smaller than a stride") != std::string_view::npos,
+             std::string(ev.missed.front().reason).c_str());
+    for (double fs : ev.footStrike) QVERIFY(cycleOf(fs) != 4);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestEventDetectors)
