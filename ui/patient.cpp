@@ -58,7 +58,9 @@ PatientDetails patientFromMetadata(const std::map<std::string, std::string>& met
 
 std::map<std::string, std::string> patientMetaKeys(const PatientDetails& p) {
   std::map<std::string, std::string> m;
-  if (p.ageYears > 0) m["age_years"] = std::to_string(p.ageYears);
+  // With a birth year the age is derived from it where shown (report::ageAtSessionYears): one
+  // fact, never two that disagree.
+  if (p.ageYears > 0 && p.birthYear == 0) m["age_years"] = std::to_string(p.ageYears);
   if (p.birthYear > 0) m["birth_year"] = std::to_string(p.birthYear);
   if (p.sex == Sex::Female) m["sex"] = "female";
   if (p.sex == Sex::Male) m["sex"] = "male";

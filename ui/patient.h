@@ -18,7 +18,7 @@ enum class AffectedSide { Unknown, Neither, Left, Right };
 struct PatientDetails {
   QString name;      // empty: not entered
   int ageYears = 0;  // 0: not entered
-  int birthYear = 0; // 0: not entered; the age may be entered instead, or both
+  int birthYear = 0; // 0: not entered; the age may be entered instead (with one, the age is derived)
   QString clinician;
   QString notes;
   Sex sex = Sex::Unknown;
@@ -44,7 +44,7 @@ SubjectInfo subjectInfo(const PatientDetails& patient);
 PatientDetails patientFromMetadata(const std::map<std::string, std::string>& metadata);
 
 // The session file's patient keys (io::session::kPatientMetaKeys) for what was entered; what was
-// not entered has no key.
+// not entered has no key, nor has the age when a birth year was entered.
 std::map<std::string, std::string> patientMetaKeys(const PatientDetails& patient);
 
 } // namespace gt::ui

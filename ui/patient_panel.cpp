@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/patient_panel.h"
 
+#include "ui/report/report.h"
 #include "ui/session_model.h"
 
 #include <QComboBox>
@@ -44,6 +45,13 @@ PatientPanel::PatientPanel(SessionModel* model, QWidget* parent)
   age_->setRange(0, 120);
   age_->setSpecialValueText(tr("not entered"));
   age_->setSuffix(tr(" years"));
+  // Named for screen readers (and found so by the tests).
+  age_->setAccessibleName(tr("Age"));
+  birthYear_->setAccessibleName(tr("Birth year"));
+  sex_->setAccessibleName(tr("Sex"));
+  heightCm_->setAccessibleName(tr("Height"));
+  affected_->setAccessibleName(tr("Affected side"));
+  aid_->setAccessibleName(tr("Walking aid"));
   sex_->addItems({tr("not entered"), tr("female"), tr("male")});
   heightCm_->setRange(0.0, 250.0);
   heightCm_->setDecimals(0);
@@ -64,8 +72,9 @@ PatientPanel::PatientPanel(SessionModel* model, QWidget* parent)
   form->addRow(tr("&Walking aid:"), aid_);
   form->addRow(tr("&Clinician:"), clinician_);
   form->addRow(tr("N&otes:"), notes_);
-  auto* hint = new QLabel(tr("The affected side turns the parameters' left and right columns into affected and "
-                             "sound; the other details go with the session."),
+  auto* hint = new QLabel(tr("With a birth year, the age is the session's year less it. The affected side turns "
+                             "the parameters' left and right columns into affected and sound; the other details "
+                             "go with the session."),
                           this);
   hint->setWordWrap(true);
   form->addRow(hint);
@@ -108,7 +117,13 @@ void PatientPanel::load() {
   if (clinician_->text() != p.clinician) clinician_->setText(p.clinician);
   if (notes_->toPlainText() != p.notes) notes_->setPlainText(p.notes);
   const QSignalBlocker b1(age_), b2(sex_), b3(heightCm_), b4(affected_), b5(aid_);
-  age_->setValue(p.ageYears);
+  // With a birth year the age is derived, as the report prints it (one fact, never two that
+  // disagree); without one it is typed.
+  age_->setValue(shownAgeYears());
+  age_->setEnabled(p.birthYear == 0);
+  age_->setToolTip(p.birthYear == 0 ? QString()
+                                    : tr("From the birth year: the age reached in the session's year (%1).")
+                                          .arg(report::sessionYear(sessionDate(), QDate::currentDate().year())));
   sex_->setCurrentIndex(static_cast<int>(p.sex));
   heightCm_->setValue(p.heightM * 100.0);
   affected_->setCurrentIndex(static_cast<int>(p.affected));
@@ -119,6 +134,17 @@ void PatientPanel::load() {
   shankCm_->setValue(p.shankLengthM * 100.0);
 }
 
+std::string PatientPanel::sessionDate() const {
+  // Empty for a live view and an undated recording: this year.
+  const auto it = model_->metadata().find("date");
+  return it == model_->metadata().end() ? std::string() : it->second;
+}
+
+int PatientPanel::shownAgeYears() const {
+  const PatientDetails& p = model_->patient();
+  return report::ageAtSessionYears(p.birthYear, p.ageYears, sessionDate(), QDate::currentDate().year());
+}
+
 void PatientPanel::store() {
   PatientDetails p;
   // Untrimmed while typed (load() would otherwise take a trailing space back); trimmed where stored.
@@ -126,7 +152,7 @@ void PatientPanel::store() {
   p.birthYear = birthYear_->value() > birthYear_->minimum() ? birthYear_->value() : 0;
   p.clinician = clinician_->text();
   p.notes = notes_->toPlainText();
-  p.ageYears = age_->value();
+  p.ageYears = p.birthYear > 0 ? 0 : age_->value(); // derived from the birth year, not stored twice
   p.sex = static_cast<Sex>(sex_->currentIndex());
   p.heightM = heightCm_->value() / 100.0;
   p.affected = static_cast<AffectedSide>(affected_->currentIndex());

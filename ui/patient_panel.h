@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+#include <string>
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -29,6 +31,8 @@ signals:
 private:
   void load();
   void store();
+  std::string sessionDate() const; // the session's `date` meta; empty when it has none
+  int shownAgeYears() const;       // as report::ageAtSessionYears derives it
 
   SessionModel* model_;
   QLineEdit* name_;

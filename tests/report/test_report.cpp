@@ -165,9 +165,12 @@ private slots:
   // summary's columns are the affected and the sound side (affected first), as on screen.
   void patientDetails_andAffectedSoundColumns() {
     const gt::AnalysisResult r = gt::test::makeWalk(hemiplegicWalk());
+    // An older session kept both an age and the birth year; the age printed is the birth year's
+    // at the session's date (2024 - 1957), as the Patient panel shows it, not the 70 stored.
     SessionHeader h = gt::report::headerFromMetadata({{"patient_id", "P-7"},
+                                                      {"date", "2024-05-02T10:00:00"},
                                                       {"birth_year", "1957"},
-                                                      {"age_years", "67"},
+                                                      {"age_years", "70"},
                                                       {"sex", "female"},
                                                       {"height_m", "1.64"},
                                                       {"affected_side", "Right"},
@@ -187,12 +190,31 @@ private slots:
     const QString knee = gt::test::lineWith(text, "Peak knee flexion in");
     QVERIFY2(knee.indexOf("35.") >= 0 && knee.indexOf("35.") < knee.indexOf("58."), qPrintable(knee));
 
+    // Only an age entered: printed as entered, whatever the date.
+    h = gt::report::headerFromMetadata({{"patient_id", "P-7"}, {"date", "2030-01-01"}, {"age_years", "67"}}, "s.gts");
+    gt::report::writeReportPdf(path.toStdString(), {h, &r}, nullptr, options(Paper::A4));
+    QVERIFY2(gt::test::lineWith(gt::test::pdfText(path), "Details").contains("67 years"),
+             qPrintable(gt::test::lineWith(gt::test::pdfText(path), "Details")));
+
     // Without an affected side the columns stay left and right, and "not entered" is said.
     h = gt::report::headerFromMetadata({{"patient_id", "P-7"}}, "s.gts");
     gt::report::writeReportPdf(path.toStdString(), {h, &r}, nullptr, options(Paper::A4));
     const QString plain = gt::test::pdfText(path);
     QVERIFY(gt::test::lineWith(plain, "Parameter").contains(QString::fromUtf8("Left mean \u00B1 SD")));
     QVERIFY(gt::test::lineWith(plain, "Details").contains("not entered"));
+  }
+
+  // The age the app shows and the report prints (issue 15): the session's year less the birth
+  // year; the entered age only without a birth year; this year for an undated session.
+  void ageAtSession_fromTheBirthYearAndTheSessionsYear() {
+    using gt::report::ageAtSessionYears;
+    QCOMPARE(ageAtSessionYears(1957, 0, "2026-12-21T09:30:00", 2031), 69);
+    QCOMPARE(ageAtSessionYears(1957, 70, "2024-01-01", 2031), 67); // the birth year wins
+    QCOMPARE(ageAtSessionYears(1957, 0, "", 2031), 74);            // undated: the year given
+    QCOMPARE(ageAtSessionYears(1957, 0, "21/12/2026", 2031), 74);  // not ISO 8601: undated
+    QCOMPARE(ageAtSessionYears(0, 67, "2040-01-01", 2031), 67);    // no birth year: as entered
+    QCOMPARE(ageAtSessionYears(2027, 0, "2026-06-01", 2031), 0);   // born after the session
+    QCOMPARE(ageAtSessionYears(0, 0, "2026-06-01", 2031), 0);
   }
 
   void headerFromMetadata_takesTheRecordingsKeys() {

@@ -12,11 +12,13 @@
 #include "ui/report/plots.h"
 
 #include <QBuffer>
+#include <QDate>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QStringList>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -111,8 +113,16 @@ void headerBlock(Canvas& c, const Context& ctx) {
                            .arg(number(r.standing.startS, 1), number(r.standing.endS, 1));
   // What the clinician entered in the Patient panel, as entered (issue 15).
   QStringList details;
+  bool bornOk = false, ageOk = false;
+  const int born = qs(h.birthYear).toInt(&bornOk), entered = qs(h.ageYears).toInt(&ageOk);
+  // The age as the Patient panel shows it: from the birth year where there is one.
+  const int age = ageAtSessionYears(bornOk ? born : 0, ageOk ? entered : 0, h.date, QDate::currentDate().year());
   if (!h.birthYear.empty()) details << QStringLiteral("born %1").arg(qs(h.birthYear));
-  if (!h.ageYears.empty()) details << QStringLiteral("%1 years").arg(qs(h.ageYears));
+  if (age > 0) {
+    details << QStringLiteral("%1 years").arg(age);
+  } else if (!h.ageYears.empty() && !ageOk) {
+    details << QStringLiteral("age %1").arg(qs(h.ageYears)); // not a number: as written
+  }
   if (!h.sex.empty()) details << qs(h.sex);
   if (!h.heightM.empty()) {
     bool ok = false;
@@ -466,6 +476,19 @@ RenderedReport renderOnce(const Context& ctx) {
 }
 
 } // namespace
+
+int sessionYear(std::string_view sessionDate, int undatedYear) {
+  if (sessionDate.size() < 4 ||
+      !std::all_of(sessionDate.begin(), sessionDate.begin() + 4, [](char ch) { return ch >= '0' && ch <= '9'; }))
+    return undatedYear;
+  return std::stoi(std::string(sessionDate.substr(0, 4)));
+}
+
+int ageAtSessionYears(int birthYear, int enteredAgeYears, std::string_view sessionDate, int undatedYear) {
+  const int year = sessionYear(sessionDate, undatedYear);
+  if (birthYear > 0) return year >= birthYear ? year - birthYear : 0;
+  return std::max(enteredAgeYears, 0);
+}
 
 SessionHeader headerFromMetadata(const std::map<std::string, std::string>& metadata, const std::string& source) {
   auto first = [&](std::initializer_list<const char*> keys) {

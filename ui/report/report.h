@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 
 namespace gt::report {
 
@@ -31,6 +32,17 @@ struct SessionHeader {
 // date, clinician, kit_id (or kit, device), notes, age_years, birth_year, sex, height_m,
 // affected_side, walking_aid.
 SessionHeader headerFromMetadata(const std::map<std::string, std::string>& metadata, const std::string& source);
+
+// The patient's age at the session in whole years, as the Patient panel shows it and the report
+// prints it (issue 15). With a birth year: the session's year less the birth year, the age reached
+// in that year (no birthday is entered), so that the age cannot disagree with the birth year from
+// one view to another or go stale from one visit to the next; without one, the age as entered.
+// The session's year is the first four digits of `sessionDate` (ISO 8601, the session's `date`),
+// or `undatedYear` when it has none (callers pass the current year: a live view, an undated
+// recording). 0 when neither is known or the birth year is after the session.
+int ageAtSessionYears(int birthYear, int enteredAgeYears, std::string_view sessionDate, int undatedYear);
+// The year ageAtSessionYears counts to.
+int sessionYear(std::string_view sessionDate, int undatedYear);
 
 struct ReportSession {
   SessionHeader header;
