@@ -46,8 +46,12 @@ LoadOutcome loadAndAnalyse(const QString& path, const PipelineParams& params, Pr
     }
     // analyze() carries the reader's warnings (gaps, ignored columns) over itself: adding them
     // here again listed each twice (issue 16).
-    loaded->result = analyze(recording, params, progress);
-    if (io::session::looksLikeSessionFile(file)) loaded->storeNotice = storeInSession(file, loaded->result, params);
+    // The measurements kept with the file, as gaittracker-cli analyze and the library take them
+    // (one analysis of a file, whoever makes it); those typed for this run replace them.
+    PipelineParams used = params;
+    used.subject = io::session::subjectFromMetadata(recording.metadata, params.subject);
+    loaded->result = analyze(recording, used, progress);
+    if (io::session::looksLikeSessionFile(file)) loaded->storeNotice = storeInSession(file, loaded->result, used);
     out.loaded = std::move(loaded);
   } catch (const AnalysisCancelled&) {
     out.cancelled = true;

@@ -31,7 +31,9 @@ struct LoadedAnalysis {
 };
 
 // The whole job, on the calling thread: read (a recording CSV or a session file, told apart by
-// content), then analyse. Throws nothing: a failure comes back as a one-line message naming the file.
+// content), then analyse, with the measurements the file keeps (io::session::subjectFromMetadata)
+// unless `params.subject` sets them. Throws nothing: a failure comes back as a one-line message
+// naming the file.
 struct LoadOutcome {
   std::shared_ptr<LoadedAnalysis> loaded; // null on failure or cancel
   QString error;

@@ -10,6 +10,7 @@
 #include "ui/live_panel.h"
 #include "ui/message_bar.h"
 #include "ui/parameter_panel.h"
+#include "ui/patient.h"
 #include "ui/patient_panel.h"
 #include "ui/playback_controller.h"
 #include "ui/plots_view.h"
@@ -108,7 +109,12 @@ MainWindow::MainWindow(QWidget* parent)
   parameters_ = new ParameterPanel(model_, this);
   patient_ = new PatientPanel(model_, this);
   connect(patient_, &PatientPanel::reanalyseRequested, this, [this] {
-    if (!model_->sourcePath().isEmpty()) openFile(model_->sourcePath());
+    if (model_->sourcePath().isEmpty()) return;
+    // Kept with the session first: reopening it, the library and gaittracker-cli analyze then
+    // analyse it with them too (issue 15), and what the app stores is what they make.
+    const QString notKept = keepMeasurements(model_->sourcePath(), model_->patient());
+    openFile(model_->sourcePath());
+    if (!notKept.isEmpty()) messages_->show(MessageBar::Kind::Notice, notKept);
   });
   plotsDock_ = addDock(plots_, tr("Angles and phases"), QStringLiteral("plots"), Qt::RightDockWidgetArea);
   paramsDock_ = addDock(parameters_, tr("Parameters"), QStringLiteral("parameters"), Qt::LeftDockWidgetArea);

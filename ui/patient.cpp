@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/patient.h"
 
+#include "core/io/session/session.h"
+#include "core/io/session/session_csv.h"
+
+#include <QCoreApplication>
 #include <QString>
+
+#include <cmath>
 
 namespace gt::ui {
 
@@ -50,6 +56,11 @@ PatientDetails patientFromMetadata(const std::map<std::string, std::string>& met
     }
     return QString();
   };
+  // The measurements as the analysis reads them (one reader: what is shown is what was used).
+  const SubjectInfo measured = io::session::subjectFromMetadata(metadata);
+  if (std::isfinite(measured.hipWidthM)) p.hipWidthM = measured.hipWidthM;
+  if (std::isfinite(measured.thighLengthM)) p.thighLengthM = measured.thighLengthM;
+  if (std::isfinite(measured.shankLengthM)) p.shankLengthM = measured.shankLengthM;
   p.name = text({"patient_name", "name"});
   p.clinician = text({"clinician"});
   p.notes = text({"notes"});
@@ -70,7 +81,33 @@ std::map<std::string, std::string> patientMetaKeys(const PatientDetails& p) {
   if (p.affected == AffectedSide::Right) m["affected_side"] = "right";
   if (p.affected == AffectedSide::Neither) m["affected_side"] = "neither";
   if (!p.walkingAid.trimmed().isEmpty()) m["walking_aid"] = p.walkingAid.trimmed().toStdString();
+  for (const auto& [key, value] : measurementMetaKeys(p)) {
+    if (!value.empty()) m[key] = value;
+  }
   return m;
+}
+
+std::map<std::string, std::string> measurementMetaKeys(const PatientDetails& p) {
+  // Millimetres, as the panel takes them: three decimals of a metre, trailing zeros dropped.
+  auto metres = [](double v) {
+    return v > 0.0 ? QString::number(std::round(v * 1000.0) / 1000.0, 'g', 6).toStdString() : std::string();
+  };
+  return {{"hip_width_m", metres(p.hipWidthM)},
+          {"thigh_length_m", metres(p.thighLengthM)},
+          {"shank_length_m", metres(p.shankLengthM)}};
+}
+
+QString keepMeasurements(const QString& sessionPath, const PatientDetails& patient) {
+  const std::string file = sessionPath.toStdString();
+  if (!io::session::looksLikeSessionFile(file)) return {};
+  try {
+    for (const auto& [key, value] : measurementMetaKeys(patient)) io::session::setEditableMeta(file, key, value);
+  } catch (const io::session::SessionError& e) {
+    return QCoreApplication::translate("gt::ui::Patient",
+                                       "The measurements are used for this analysis but not kept with the session: %1")
+        .arg(QString::fromStdString(e.what()));
+  }
+  return {};
 }
 
 } // namespace gt::ui

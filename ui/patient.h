@@ -40,11 +40,21 @@ SubjectInfo subjectInfo(const PatientDetails& patient);
 
 // Recording CSV and session metadata keys (`# age_years: 67`, `birth_year`, `sex: female|male`,
 // `height_m`, `affected_side: left|right|neither`, `walking_aid`, `patient_name`, `clinician`,
-// `notes`); unknown or unreadable values stay unset.
+// `notes`, and the measurements `hip_width_m`, `thigh_length_m`, `shank_length_m`); unknown or
+// unreadable values stay unset.
 PatientDetails patientFromMetadata(const std::map<std::string, std::string>& metadata);
 
 // The session file's patient keys (io::session::kPatientMetaKeys) for what was entered; what was
 // not entered has no key, nor has the age when a birth year was entered.
 std::map<std::string, std::string> patientMetaKeys(const PatientDetails& patient);
+
+// The measurement keys (io::session::kMeasurementMetaKeys), each with its value, or empty where
+// not measured.
+std::map<std::string, std::string> measurementMetaKeys(const PatientDetails& patient);
+
+// Writes the measurements into the session file at `sessionPath` (removing those not measured),
+// so that every later analysis of it uses them (issue 15). Nothing for a file that is not a
+// session; returns what went wrong, in one line (a read-only file), or empty.
+QString keepMeasurements(const QString& sessionPath, const PatientDetails& patient);
 
 } // namespace gt::ui

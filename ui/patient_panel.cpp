@@ -52,6 +52,10 @@ PatientPanel::PatientPanel(SessionModel* model, QWidget* parent)
   heightCm_->setAccessibleName(tr("Height"));
   affected_->setAccessibleName(tr("Affected side"));
   aid_->setAccessibleName(tr("Walking aid"));
+  hipWidthCm_->setAccessibleName(tr("Hip width"));
+  thighCm_->setAccessibleName(tr("Thigh length"));
+  shankCm_->setAccessibleName(tr("Shank length"));
+  reanalyse_->setObjectName(QStringLiteral("analyseAgain"));
   sex_->addItems({tr("not entered"), tr("female"), tr("male")});
   heightCm_->setRange(0.0, 250.0);
   heightCm_->setDecimals(0);

@@ -91,6 +91,7 @@ int runAnalyze(const Args& arguments) {
   const bool wantJson = takeOption(args, "--json", jsonPath);
   const bool wantKinematics = takeOption(args, "--kinematics", kinematicsPath);
   PipelineParams params;
+  SubjectInfo given; // the options; the recording's own measurements fill in the rest
   for (const Measure& m : kMeasures) {
     if (!takeOption(args, m.option, value)) continue;
     double v = 0.0;
@@ -99,7 +100,7 @@ int runAnalyze(const Args& arguments) {
       return usageError(kName, std::string(m.option) + " '" + value + "' is not a number from " + fixed(m.smallest, 2) +
                                    " to " + fixed(m.largest, 2) + " " + std::string(m.unit));
     }
-    params.subject.*m.field = v;
+    given.*m.field = v;
   }
   for (const std::string& a : args) {
     if (a.rfind("--", 0) == 0) return usageError(kName, "unknown option or missing value: " + a);
@@ -114,6 +115,9 @@ int runAnalyze(const Args& arguments) {
   try {
     // A session file or a recording CSV, by content.
     const Recording recording = io::session::loadRecordingAnyFormat(input);
+    // The measurements kept with the recording, as the app and the library analyse it; an
+    // option replaces its own.
+    params.subject = io::session::subjectFromMetadata(recording.metadata, given);
     AnalysisResult result = analyze(recording, params);
     // What the reader found (gaps, ignored columns) belongs with the result, once.
     std::vector<std::string> warnings;

@@ -80,6 +80,26 @@ private slots:
     QVERIFY(r.out.contains("gap of 20 samples"));
     QVERIFY(gt::io::readFile(kinematics.toStdString()).rfind("time_s,left_thigh_qw,", 0) == 0);
   }
+  // Issue 15: measurements kept with the recording are used as the app uses them; an option
+  // replaces its own measurement only.
+  void measurementsInTheRecording_usedUnlessAnOptionReplacesThem() {
+    QTemporaryDir dir;
+    const QString input =
+        write(dir, "measured.csv", "# thigh_length_m: 0.44\n# hip_width_m: 0.21\n" + stillRecording());
+    const QString json = dir.filePath("out.json");
+    const Run r = run({"analyze", input, "--json", json, "--thigh", "0.45"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    gt::io::Provenance provenance;
+    gt::io::parseAnalysisJson(gt::io::readFile(json.toStdString()), "out.json", &provenance);
+    const auto value = [&](const std::string& name) {
+      for (const auto& [key, v] : provenance.parameters) {
+        if (key == name) return v;
+      }
+      return std::string("absent");
+    };
+    QCOMPARE(value("subject.thigh_length_m"), std::string("0.45"));
+    QCOMPARE(value("subject.hip_width_m"), std::string("0.21"));
+  }
   void badCsv_isOneLineNamingFileLineColumn_exit1() {
     QTemporaryDir dir;
     std::string text = stillRecording();

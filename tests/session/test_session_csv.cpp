@@ -3,6 +3,7 @@
 #include "core/io/errors.h"
 #include "core/io/files.h"
 #include "core/io/recording_csv.h"
+#include "core/io/session/session.h"
 #include "core/io/session/session_csv.h"
 
 #include <QTemporaryDir>
@@ -87,6 +88,50 @@ private slots:
     info.patientId = "P-4";
     session::importRecordingCsv(csv, path("named.csv"), info);
     QCOMPARE(session::loadRecordingAnyFormat(path("named.csv")).frames.size(), recording().frames.size());
+  }
+
+  // Issue 15: the measurements a recording keeps are what every program analyses it with; an
+  // option given replaces its own; a value out of the options' range or not a number is ignored.
+  void subjectFromMetadata_measurementsKeptWithTheRecording() {
+    const std::map<std::string, std::string> meta = {
+        {"thigh_length_m", "0.44"}, {"shank_length_m", "0.415"}, {"hip_width_m", "0.2"}, {"height_m", "1.64"}};
+    SubjectInfo s = session::subjectFromMetadata(meta);
+    QCOMPARE(s.thighLengthM, 0.44);
+    QCOMPARE(s.shankLengthM, 0.415);
+    QCOMPARE(s.hipWidthM, 0.2);
+    QVERIFY(std::isnan(s.standingKneeFlexionDeg));
+    SubjectInfo given;
+    given.thighLengthM = 0.5;
+    given.standingKneeFlexionDeg = 4.0;
+    s = session::subjectFromMetadata(meta, given);
+    QCOMPARE(s.thighLengthM, 0.5);
+    QCOMPARE(s.shankLengthM, 0.415);
+    QCOMPARE(s.standingKneeFlexionDeg, 4.0);
+    s = session::subjectFromMetadata({{"thigh_length_m", "44"}, {"shank_length_m", "0.4 m"}, {"hip_width_m", ""}});
+    QVERIFY(std::isnan(s.thighLengthM)); // centimetres by mistake: beyond 1 m
+    QVERIFY(std::isnan(s.shankLengthM));
+    QVERIFY(std::isnan(s.hipWidthM));
+  }
+
+  // They may be changed after recording (the app's "Analyse again with these measurements"), and
+  // the session's recording then carries them; the patient's other details may not.
+  void measurements_changedAfterRecording_reachTheRecording() {
+    const std::string csv = path("walk.csv");
+    std::ostringstream text;
+    writeRecordingCsv(recording(), text);
+    writeFileOwnerOnly(csv, text.str());
+    session::SessionInfo info;
+    info.patientId = "P-6";
+    const std::string gts = path("measured.gts");
+    session::importRecordingCsv(csv, gts, info);
+    session::setEditableMeta(gts, "thigh_length_m", "0.44");
+    session::setEditableMeta(gts, "hip_width_m", "0.2");
+    session::setEditableMeta(gts, "hip_width_m", ""); // not measured after all
+    const Recording r = session::loadRecordingAnyFormat(gts);
+    QCOMPARE(r.metadata.at("thigh_length_m"), std::string("0.44"));
+    QCOMPARE(r.metadata.count("hip_width_m"), std::size_t(0));
+    QCOMPARE(session::subjectFromMetadata(r.metadata).thighLengthM, 0.44);
+    QVERIFY_THROWS_EXCEPTION(session::SessionError, session::setEditableMeta(gts, "birth_year", "1957"));
   }
 
   void badCsv_failsOnImportWithoutLeavingASession() {

@@ -47,8 +47,11 @@ bool hasCurrentAnalysis(const std::string& file) {
 
 QString analyseAndStore(const std::string& file) {
   try {
-    const PipelineParams params;
-    const AnalysisResult result = analyze(io::session::loadRecordingAnyFormat(file), params);
+    const Recording recording = io::session::loadRecordingAnyFormat(file);
+    // With the measurements the file keeps, as gaittracker-cli analyze and the app analyse it.
+    PipelineParams params;
+    params.subject = io::session::subjectFromMetadata(recording.metadata);
+    const AnalysisResult result = analyze(recording, params);
     return storeInSession(file, result, params);
   } catch (const AnalysisError& e) {
     return tr("%1 cannot be analysed: %2").arg(QString::fromStdString(file), QString::fromStdString(e.message));

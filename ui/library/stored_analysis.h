@@ -20,7 +20,8 @@ QString storeInSession(const std::string& file, const AnalysisResult& result, co
 // The session has an analysis made by this program version (io::programVersion()).
 bool hasCurrentAnalysis(const std::string& file);
 
-// Reads, analyses (default parameters, as `analyze` without options) and stores. Returns what
+// Reads, analyses (default parameters and the file's own measurements, as `analyze` without
+// options) and stores. Returns what
 // went wrong, in one line; empty when it is stored.
 QString analyseAndStore(const std::string& file);
 

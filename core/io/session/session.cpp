@@ -934,7 +934,9 @@ std::map<std::string, std::string> readMeta(const std::string& path) {
 }
 
 void setEditableMeta(const std::string& path, const std::string& key, const std::string& value) {
-  if (key != "title" && key != "tags" && key != "notes") {
+  const bool measurement = std::find_if(kMeasurementMetaKeys.begin(), kMeasurementMetaKeys.end(),
+                                        [&](const char* k) { return key == k; }) != kMeasurementMetaKeys.end();
+  if (key != "title" && key != "tags" && key != "notes" && !measurement) {
     throw SessionError("session file " + path + ": '" + key + "' cannot be changed after recording");
   }
   Db db(path, SQLITE_OPEN_READWRITE);

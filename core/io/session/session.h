@@ -27,9 +27,12 @@ inline constexpr int kSchemaVersion = 2;
 
 // The patient's details the clinician enters besides the ID, name, clinician and notes, kept as
 // meta keys of their own (docs/session-files.md); a file without them reads as "not entered", so
-// they need no schema change.
-inline constexpr std::array<const char*, 6> kPatientMetaKeys = {"age_years", "birth_year",    "sex",
-                                                                "height_m",  "affected_side", "walking_aid"};
+// they need no schema change. The last three are measured on the patient and replace what the
+// analysis would estimate or assume (subjectFromMetadata): they may be changed after recording.
+inline constexpr std::array<const char*, 9> kPatientMetaKeys = {"age_years",   "birth_year",     "sex",
+                                                                "height_m",    "affected_side",  "walking_aid",
+                                                                "hip_width_m", "thigh_length_m", "shank_length_m"};
+inline constexpr std::array<const char*, 3> kMeasurementMetaKeys = {"hip_width_m", "thigh_length_m", "shank_length_m"};
 
 // One plain line naming the file and what went wrong.
 class SessionError : public std::runtime_error {
@@ -175,8 +178,8 @@ void storeAnalysis(const std::string& path, const std::string& programVersion, c
 // The session library's edits (core/io/library), each in one transaction:
 // every meta key and value, as stored;
 std::map<std::string, std::string> readMeta(const std::string& path);
-// sets `key` (one of title, tags, notes: what a clinician may change after recording) to
-// `value`, or removes it when `value` is empty;
+// sets `key` (one of title, tags, notes and kMeasurementMetaKeys: what a clinician may change
+// after recording) to `value`, or removes it when `value` is empty;
 void setEditableMeta(const std::string& path, const std::string& key, const std::string& value);
 // turns the file into a pseudonymised copy for sharing: patient_id becomes `pseudonym`; of the
 // metadata only the date, the source, the rate, the state, the start time and the firmware

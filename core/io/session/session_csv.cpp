@@ -3,12 +3,36 @@
 #include "core/io/files.h"
 #include "core/io/recording_csv.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 
 namespace gt::io::session {
 
 Recording loadRecordingAnyFormat(const std::string& path) {
   return looksLikeSessionFile(path) ? loadSessionRecording(path) : readRecordingCsv(path);
+}
+
+SubjectInfo subjectFromMetadata(const std::map<std::string, std::string>& metadata, const SubjectInfo& given) {
+  struct Measure {
+    const char* key;
+    double SubjectInfo::*field;
+    double smallestM, largestM; // as gaittracker-cli analyze's --hip-width, --thigh, --shank
+  };
+  constexpr Measure kMeasures[] = {{"hip_width_m", &SubjectInfo::hipWidthM, 0.05, 0.6},
+                                   {"thigh_length_m", &SubjectInfo::thighLengthM, 0.1, 1.0},
+                                   {"shank_length_m", &SubjectInfo::shankLengthM, 0.1, 1.0}};
+  SubjectInfo s = given;
+  for (const Measure& m : kMeasures) {
+    if (std::isfinite(s.*m.field)) continue;
+    const auto it = metadata.find(m.key);
+    if (it == metadata.end()) continue;
+    const std::string& text = it->second;
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec == std::errc() && end == text.data() + text.size() && v >= m.smallestM && v <= m.largestM) s.*m.field = v;
+  }
+  return s;
 }
 
 void importRecordingCsv(const std::string& csvPath, const std::string& sessionPath, SessionInfo info) {
