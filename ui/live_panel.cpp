@@ -70,7 +70,11 @@ LivePanel::LivePanel(SessionModel* model, PlaybackController* playback, QWidget*
   buttons->addWidget(record_);
   buttons->addWidget(disconnect_);
   auto* form = new QFormLayout(this);
-  form->addRow(tr("&Port:"), portRow);
+  // A row of a layout has no buddy of its own: the label names the port list, so that Alt+P
+  // reaches it (and the "&" is not shown).
+  auto* portLabel = new QLabel(tr("&Port:"), this);
+  portLabel->setBuddy(ports_);
+  form->addRow(portLabel, portRow);
   form->addRow(tr("Patient &ID:"), patientId_);
   form->addRow(buttons);
   form->addRow(demo);

@@ -7,6 +7,8 @@ gt_add_test(NAME test_gui_live SOURCES test_gui_live.cpp gui_support.h LIBS gt_u
 # A clinic session on the emulator (issue 15): the patient's details, closing while recording.
 gt_add_test(NAME test_gui_clinic SOURCES test_gui_clinic.cpp gui_support.h LIBS gt_ui gt_emulator LABELS gui
             TIMEOUT 300)
+# It compares the analysis the app stored with what gaittracker-cli analyze makes of the file.
+add_dependencies(test_gui_clinic gaittracker-cli)
 # They share one X display under xvfb-run: run in parallel, one window takes the other's focus
 # and keyboard shortcuts (which go to the active window) stop reaching it. One at a time.
 foreach(t test_gui_main test_gui_live test_gui_clinic)

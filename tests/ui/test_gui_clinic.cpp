@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A clinic session on the kit emulator, as issue 15 tried it: the patient's details typed into
 // the Patient panel survive Stop (which opens the new session), reopening the file, the PDF
-// report and the library; closing the window while recording asks first; Stop keeps the link.
+// report and the library; the analysis the app stores is the CLI's; the trend has the session;
+// Record takes no backlog and its clock starts at 0; closing the window while recording asks
+// first; Stop keeps the link.
 #include "gui_support.h"
 
 #include "app/kit-emulator/emulator.h"
@@ -13,18 +15,23 @@
 #include "ui/device/port_discovery.h"
 #include "ui/export_runner.h"
 #include "ui/library/library_window.h"
+#include "ui/library/trend_view.h"
 #include "ui/live_panel.h"
+#include "ui/parameter_panel.h"
 #include "ui/patient_panel.h"
 #include "ui/session_model.h"
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDate>
+#include <QDeadlineTimer>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -32,6 +39,9 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
+
+#include <chrono>
+#include <thread>
 
 using namespace gt;
 using namespace gt::ui;
@@ -49,12 +59,12 @@ template <class W> W* byName(QWidget* root, const QString& accessibleName) {
   return nullptr;
 }
 
-// What the test types: every field of the Patient panel but the measurements.
+// What the test types: every field of the Patient panel but the measurements. With a birth year
+// the age is not typed: the panel derives it (ageYears stays 0, the one fact is the birth year).
 PatientDetails entered() {
   PatientDetails p;
   p.name = QStringLiteral("Ada Example");
   p.birthYear = 1957;
-  p.ageYears = 67;
   p.sex = Sex::Female;
   p.heightM = 1.64;
   p.affected = AffectedSide::Left;
@@ -62,6 +72,39 @@ PatientDetails entered() {
   p.clinician = QStringLiteral("Dr Okafor");
   p.notes = QStringLiteral("first visit after the stroke");
   return p;
+}
+
+// The age the session's year gives the birth year (the session is recorded today).
+int expectedAge() { return QDate::currentDate().year() - 1957; }
+
+// An analysis JSON without its provenance block (program version, input path, parameters as
+// described): what is left is the analysis itself. The block is the two-space-indented
+// "provenance" object, as tools/check-json-identical.sh removes it.
+QString withoutProvenance(const QString& json) {
+  QStringList kept;
+  bool skip = false;
+  for (const QString& line : json.split(QLatin1Char('\n'))) {
+    if (skip) {
+      if (line.startsWith(QStringLiteral("  }"))) skip = false;
+      continue;
+    }
+    if (line.startsWith(QStringLiteral("  \"provenance\": {"))) {
+      skip = true;
+      continue;
+    }
+    kept << line;
+  }
+  return kept.join(QLatin1Char('\n'));
+}
+
+// The first line where two texts differ, for the failure message.
+QString firstDifference(const QString& a, const QString& b) {
+  const QStringList la = a.split(QLatin1Char('\n')), lb = b.split(QLatin1Char('\n'));
+  for (qsizetype i = 0; i < std::max(la.size(), lb.size()); ++i) {
+    const QString x = la.value(i), y = lb.value(i);
+    if (x != y) return QStringLiteral("line %1: app '%2', cli '%3'").arg(i + 1).arg(x.left(200), y.left(200));
+  }
+  return {};
 }
 
 // Answers the next message box with `button` when it appears; records its text.
@@ -91,6 +134,25 @@ class TestGuiClinic : public QObject {
 
   PatientPanel* panel() const { return w_->findChild<PatientPanel*>(); }
 
+  // What `gaittracker-cli analyze --json` makes of a copy of `session` (so that its own store
+  // does not replace what the app stored), provenance removed; empty when it failed.
+  QString cliAnalysisOf(const QString& session) {
+    static int n = 0;
+    const QString copy = dir_.filePath(QStringLiteral("copy-%1.gts").arg(++n));
+    const QString json = dir_.filePath(QStringLiteral("cli-%1.json").arg(n));
+    if (!QFile::copy(session, copy)) return {};
+    QProcess cli;
+    cli.start(QStringLiteral(GT_BINARY_DIR "/app/cli/gaittracker-cli"),
+              {QStringLiteral("analyze"), QStringLiteral("--json"), json, copy});
+    if (!cli.waitForFinished(120000) || cli.exitStatus() != QProcess::NormalExit || cli.exitCode() != 0) {
+      qWarning("gaittracker-cli analyze failed: %s", cli.readAllStandardError().constData());
+      return {};
+    }
+    QFile file(json);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    return withoutProvenance(QString::fromUtf8(file.readAll()));
+  }
+
 private slots:
   void initTestCase() {
     test::isolateFromTheUser();
@@ -100,7 +162,11 @@ private slots:
     o.speed = 3.0;
     o.baud = 921600;
     o.loop = true;
-    link_ = dir_.filePath(QStringLiteral("kit"));
+    // Where the user guide starts the emulator: the temporary folder, whose links the Kit panel
+    // lists (the emulator leaves its link there: removed at the end).
+    link_ = QDir(QDir::tempPath())
+                .filePath(QStringLiteral("gaittracker-test-kit-%1").arg(QCoreApplication::applicationPid()));
+    QFile::remove(link_);
     o.linkPath = link_.toStdString();
     emu_ = std::make_unique<EmulatorThread>(io::readRecordingCsv(test::demoPath().toStdString()), o);
     w_ = test::openWindow();
@@ -109,53 +175,116 @@ private slots:
     w_->live()->setPort(link_);
   }
 
-  void patientDetails_surviveStopReopenReportAndLibrary() {
+  // The whole session as issue 15 tried it, in the order a clinician goes: the patient's details
+  // typed in, the kit found in the port list and connected, a recording from the standing through
+  // the walk with a marker, Stop, reopening, the PDF, the library and the trend.
+  void wholeSession_detailsConnectRecordStopReopenReportLibraryTrend() {
     SessionModel* model = w_->model();
+    LivePanel* live = w_->live();
     PatientPanel* p = panel();
     QVERIFY(p);
     const PatientDetails want = entered();
+
+    // Every field, typed as a clinician types it (the lists chosen from).
+    auto* patientId = live->findChild<QLineEdit*>(QStringLiteral("patientId"));
     QLineEdit* name = byName<QLineEdit>(p, QStringLiteral("Patient name"));
+    QSpinBox* born = byName<QSpinBox>(p, QStringLiteral("Birth year"));
+    QSpinBox* age = byName<QSpinBox>(p, QStringLiteral("Age"));
+    QComboBox* sex = byName<QComboBox>(p, QStringLiteral("Sex"));
+    QDoubleSpinBox* height = byName<QDoubleSpinBox>(p, QStringLiteral("Height"));
+    QComboBox* side = byName<QComboBox>(p, QStringLiteral("Affected side"));
+    QComboBox* aid = byName<QComboBox>(p, QStringLiteral("Walking aid"));
     QLineEdit* clinician = byName<QLineEdit>(p, QStringLiteral("Clinician"));
     QPlainTextEdit* notes = byName<QPlainTextEdit>(p, QStringLiteral("Notes"));
-    QVERIFY(name && clinician && notes);
+    QVERIFY(patientId && name && born && age && sex && height && side && aid && clinician && notes);
+    patientId->clear();
+    QTest::keyClicks(patientId, QStringLiteral("TEST-0015"));
     QTest::keyClicks(name, want.name);
+    born->selectAll();
+    QTest::keyClicks(born, QStringLiteral("1957"));
+    sex->setCurrentIndex(sex->findText(QStringLiteral("female")));
+    height->selectAll();
+    QTest::keyClicks(height, QStringLiteral("164"));
+    side->setCurrentIndex(side->findText(QStringLiteral("left")));
+    aid->setCurrentIndex(aid->findText(QStringLiteral("cane")));
     QTest::keyClicks(clinician, want.clinician);
     QTest::keyClicks(notes, want.notes);
-    const QList<QSpinBox*> spins = p->findChildren<QSpinBox*>();
-    // Birth year, then age, in the form's order.
-    QVERIFY(spins.size() >= 2);
-    spins[0]->setValue(want.birthYear);
-    spins[1]->setValue(want.ageYears);
-    p->findChildren<QDoubleSpinBox*>().front()->setValue(want.heightM * 100.0);
-    const QList<QComboBox*> combos = p->findChildren<QComboBox*>(); // sex, affected side, aid
-    QVERIFY(combos.size() >= 3);
-    combos[0]->setCurrentIndex(static_cast<int>(want.sex));
-    combos[1]->setCurrentIndex(static_cast<int>(want.affected));
-    combos[2]->setCurrentText(want.walkingAid);
     QCOMPARE(model->patient(), want);
+    // The age follows from the birth year, and is not typed besides (it could disagree).
+    QCOMPARE(age->value(), expectedAge());
+    QVERIFY(!age->isEnabled());
 
-    w_->live()->setPatientId(QStringLiteral("TEST-0015"));
-    w_->live()->startRecording();
-    QVERIFY(w_->live()->isRecording());
-    session_ = w_->live()->recordingPath();
-    QTRY_VERIFY_WITH_TIMEOUT(shownS(*model) > 3.0, 60000);
+    // Item 6: the emulator's --link (in the temporary folder, where the guide starts it) is in
+    // the port list, named as the emulator; choosing it is how the kit is found.
+    live->refreshPorts();
+    auto* ports = live->findChild<QComboBox*>();
+    QVERIFY(ports);
+    const int linkRow = ports->findData(link_);
+    QVERIFY2(linkRow >= 0, qPrintable(link_));
+    QVERIFY(ports->itemText(linkRow).contains(QStringLiteral("kit emulator")));
+    ports->setCurrentIndex(linkRow);
+
+    // Connect: the kit starts streaming the demo from its start, the patient standing still.
+    const emu::Counters& sent = emu_->emulator.counters();
+    live->connectKit();
+    QVERIFY(live->isConnected() && model->isLive());
+    // Waited for on this thread alone, no events processed: the window's first live layout can
+    // take a second of the GUI thread, a fifth of the standing at 3 times real time. The link
+    // runs on its own thread and the kit on the emulator's.
+    const QDeadlineTimer streaming(30000);
+    while (sent.lastCounter.load() < 0 && !streaming.hasExpired())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Record within the first second of the 4.9 s standing: the trial holds the standing.
+    QVERIFY2(sent.lastCounter.load() < 100, qPrintable(QString::number(sent.lastCounter.load())));
+    live->startRecording();
+    QVERIFY(live->isRecording());
+    session_ = live->recordingPath();
+    QCOMPARE(model->patient(), want);
+    // Walking: the live view tracks it and strides come.
+    QTRY_VERIFY_WITH_TIMEOUT(model->result().strides.size() >= 4, 60000);
+    QVERIFY(model->isLive());
+    QTest::keyClick(w_.get(), Qt::Key_M);
+    QCOMPARE(model->markers().size(), std::size_t(1));
+    {
+      // The Kit panel while recording (patient ID, the recording's clock), for the user guide.
+      auto* kitDock = w_->findChild<QDockWidget*>(QStringLiteral("kit"));
+      QVERIFY(kitDock);
+      kitDock->raise();
+      QTest::qWait(300);
+      const QImage recording = test::grab(*w_);
+      QVERIFY(!recording.isNull());
+      QVERIFY(recording.save(test::screenshotPath(QStringLiteral("kit-recording.png"))));
+    }
+    // On to the standing at the walk's end (56.1 s of the demo), before the kit's loop starts
+    // the demo again.
+    QTRY_VERIFY_WITH_TIMEOUT(sent.lastCounter.load() >= 5650, 120000);
     QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
-    w_->live()->stopRecording();
+    live->stopRecording();
     QVERIFY(loaded.wait(60000));
     QCOMPARE(model->mode(), SessionModel::Mode::File);
     // Stop keeps the kit's link for the next trial, without showing it over the session.
-    QVERIFY(w_->live()->isConnected());
-    QVERIFY(w_->live()->isStandingBy());
-    QVERIFY(!w_->live()->isRecording());
+    QVERIFY(live->isConnected());
+    QVERIFY(live->isStandingBy());
+    QVERIFY(!live->isRecording());
+
+    // The session holds the walk from its standing: 30 strides and more of the demo's 81.
+    const AnalysisResult& r = model->result();
+    QVERIFY2(r.standing.endS - r.standing.startS >= 3.5,
+             qPrintable(QStringLiteral("standing %1-%2 s").arg(r.standing.startS).arg(r.standing.endS)));
+    QVERIFY2(r.strides.size() >= 60, qPrintable(QString::number(r.strides.size())));
+    QCOMPARE(model->markers().size(), std::size_t(1));
+    QCOMPARE(io::session::readSession(session_.toStdString()).markers.size(), std::size_t(1));
 
     // Stop opened the new session: what was typed is still there, in the model and the fields.
     QCOMPARE(model->patient(), want);
     QCOMPARE(name->text(), want.name);
     QCOMPARE(notes->toPlainText(), want.notes);
+    QCOMPARE(age->value(), expectedAge());
     const auto meta = io::session::readMeta(session_.toStdString());
+    QCOMPARE(meta.at("patient_id"), std::string("TEST-0015"));
     QCOMPARE(meta.at("patient_name"), std::string("Ada Example"));
     QCOMPARE(meta.at("birth_year"), std::string("1957"));
-    QCOMPARE(meta.at("age_years"), std::string("67"));
+    QCOMPARE(meta.count("age_years"), std::size_t(0)); // derived from the birth year, not kept twice
     QCOMPARE(meta.at("sex"), std::string("female"));
     QCOMPARE(meta.at("height_m"), std::string("1.64"));
     QCOMPARE(meta.at("affected_side"), std::string("left"));
@@ -163,16 +292,39 @@ private slots:
     QCOMPARE(meta.at("clinician"), std::string("Dr Okafor"));
     QCOMPARE(meta.at("notes"), std::string("first visit after the stroke"));
 
+    // The analysis the app stored is the one `gaittracker-cli analyze` makes of the same file
+    // (provenance aside: it names the input path): one code path for both, so that the library
+    // and its trends read what the CLI would. The CLI analyses a copy, so that its own store
+    // does not replace what the app stored.
+    const io::session::SessionContents stored = io::session::readSession(session_.toStdString());
+    QVERIFY(stored.analysisJson.has_value());
+    const QString appAnalysis = withoutProvenance(QString::fromStdString(*stored.analysisJson));
+    const QString cliAnalysis = cliAnalysisOf(session_);
+    QVERIFY(appAnalysis.contains(QStringLiteral("\"strides\"")));
+    QVERIFY2(appAnalysis == cliAnalysis, qPrintable(firstDifference(appAnalysis, cliAnalysis)));
+
     // Another file clears them; reopening the session brings them back, and its patient ID.
     w_->openFile(test::demoPath());
     QVERIFY(loaded.wait(60000));
     QCOMPARE(model->patient(), PatientDetails{});
     QVERIFY(name->text().isEmpty());
-    w_->live()->setPatientId(QStringLiteral("SOMEONE-ELSE"));
+    QVERIFY(age->isEnabled());
+    live->setPatientId(QStringLiteral("SOMEONE-ELSE"));
     w_->openFile(session_);
     QVERIFY(loaded.wait(60000));
     QCOMPARE(model->patient(), want);
-    QCOMPARE(w_->live()->findChild<QLineEdit*>(QStringLiteral("patientId"))->text(), QStringLiteral("TEST-0015"));
+    QCOMPARE(patientId->text(), QStringLiteral("TEST-0015"));
+    QCOMPARE(born->value(), 1957);
+    QCOMPARE(age->value(), expectedAge());
+    QVERIFY(!age->isEnabled());
+    QCOMPARE(sex->currentText(), QStringLiteral("female"));
+    QCOMPARE(height->value(), 164.0);
+    QCOMPARE(side->currentText(), QStringLiteral("left"));
+    QCOMPARE(aid->currentText(), QStringLiteral("cane"));
+    QCOMPARE(clinician->text(), want.clinician);
+    QCOMPARE(model->markers().size(), std::size_t(1));
+    // Reopening analysed it again, to the same analysis: what is stored is unchanged.
+    QCOMPARE(io::session::readSession(session_.toStdString()).analysisJson, stored.analysisJson);
 
     // A picture of the Patient panel as reopened, for the user guide (docs/images/patient.png).
     auto* dock = w_->findChild<QDockWidget*>(QStringLiteral("patient"));
@@ -183,7 +335,8 @@ private slots:
     QVERIFY(!shot.isNull());
     QVERIFY(shot.save(test::screenshotPath(QStringLiteral("patient.png"))));
 
-    // The report prints them, with the affected and sound sides as on screen.
+    // The report prints them, with the age as the panel shows it and the affected and sound
+    // sides as the Parameters panel heads its columns.
     QSignalSpy written(w_->exporter(), &ExportRunner::finished);
     const QString pdf = dir_.filePath(QStringLiteral("report.pdf"));
     QVERIFY(w_->exportTo(ExportFormat::ReportPdf, pdf));
@@ -192,10 +345,19 @@ private slots:
     QVERIFY2(text.contains(QStringLiteral("TEST-0015 (Ada Example)")), qPrintable(text.left(2000)));
     QVERIFY(text.contains(QStringLiteral("Dr Okafor")));
     QVERIFY(text.contains(QStringLiteral("first visit after the stroke")));
-    QVERIFY(text.contains(
-        QStringLiteral("born 1957; 67 years; female; height 164 cm; affected side: left; walking aid: cane")));
-    QVERIFY(test::lineWith(text, QStringLiteral("Parameter")).contains(QStringLiteral("Affected (left)")));
-    QVERIFY(test::lineWith(text, QStringLiteral("Parameter")).contains(QStringLiteral("Sound (right)")));
+    const QString details = QStringLiteral("born 1957; %1 years; female; height 164 cm; affected side: left; "
+                                           "walking aid: cane")
+                                .arg(expectedAge());
+    QVERIFY2(text.contains(details), qPrintable(test::lineWith(text, QStringLiteral("Details"))));
+    QVERIFY(w_->findChild<ParameterPanel*>());
+    auto* parameters = w_->findChild<ParameterPanel*>()->findChild<QTableWidget*>();
+    QVERIFY(parameters);
+    QVERIFY(parameters->horizontalHeaderItem(1)->text().startsWith(QStringLiteral("Affected (left)")));
+    QVERIFY(parameters->horizontalHeaderItem(2)->text().startsWith(QStringLiteral("Sound (right)")));
+    const QString head = test::lineWith(text, QStringLiteral("Parameter"));
+    QVERIFY2(head.indexOf(QStringLiteral("Affected (left)")) >= 0 &&
+                 head.indexOf(QStringLiteral("Affected (left)")) < head.indexOf(QStringLiteral("Sound (right)")),
+             qPrintable(head));
 
     // The library's Name column names the patient.
     LibraryWindow* lib = w_->showLibrary();
@@ -211,10 +373,47 @@ private slots:
     QCOMPARE(io::session::storedAnalysisVersion(session_.toStdString()), std::string(io::programVersion()));
     QCOMPARE(table->item(row, 6)->text(), QStringLiteral("yes (%1)").arg(QString::fromLatin1(io::programVersion())));
     QCOMPARE(lib->analyseWhereNeeded({file}), 0);
-    const auto points = lib->library()->trend("TEST-0015", "walking_speed_m_s", "both");
-    QCOMPARE(points.size(), std::size_t(1));
-    QCOMPARE(points.front().file, file.toStdString());
+    auto* trend = static_cast<TrendView*>(lib->showTrend(QStringLiteral("TEST-0015")));
+    QVERIFY(trend);
+    trend->showQuantity("walking_speed_m_s", "both");
+    QCOMPARE(trend->plot().points().size(), std::size_t(1));
+    QCOMPARE(trend->plot().points().front().file, file.toStdString());
+    // The trend's point is the stored analysis' speed (written shortest round-trip): what the
+    // session shows.
+    QCOMPARE(trend->plot().points().front().mean, model->result().walkingSpeedMS);
+    trend->close();
     lib->close();
+
+    // Measured leg lengths, analysed again: they go with the session, so that reopening it, the
+    // library and `gaittracker-cli analyze` all analyse it with them, and the stored analysis
+    // is still the CLI's.
+    QDoubleSpinBox* thigh = byName<QDoubleSpinBox>(p, QStringLiteral("Thigh length"));
+    QDoubleSpinBox* shank = byName<QDoubleSpinBox>(p, QStringLiteral("Shank length"));
+    QVERIFY(thigh && shank);
+    thigh->setValue(44.0);
+    shank->setValue(41.5);
+    auto* again = p->findChild<QPushButton*>(QStringLiteral("analyseAgain"));
+    QVERIFY(again && again->isEnabled());
+    again->click();
+    QVERIFY(loaded.wait(60000));
+    QCOMPARE(model->result().limbs.thighM, 0.44);
+    QCOMPARE(model->result().limbs.shankM, 0.415);
+    const auto measured = io::session::readMeta(session_.toStdString());
+    QCOMPARE(measured.at("thigh_length_m"), std::string("0.44"));
+    QCOMPARE(measured.at("shank_length_m"), std::string("0.415"));
+    const std::optional<std::string> remeasured = io::session::readSession(session_.toStdString()).analysisJson;
+    QVERIFY(remeasured && remeasured != stored.analysisJson);
+    QCOMPARE(cliAnalysisOf(session_), withoutProvenance(QString::fromStdString(*remeasured)));
+    // Reopened from elsewhere, the measurements come back with the file and so does the analysis.
+    w_->openFile(test::demoPath());
+    QVERIFY(loaded.wait(60000));
+    QCOMPARE(thigh->value(), 0.0);
+    w_->openFile(session_);
+    QVERIFY(loaded.wait(60000));
+    QCOMPARE(thigh->value(), 44.0);
+    QCOMPARE(shank->value(), 41.5);
+    QCOMPARE(model->result().limbs.thighM, 0.44);
+    QCOMPARE(io::session::readSession(session_.toStdString()).analysisJson, remeasured);
   }
 
   // Item 5: after a disconnect the pty holds what the kit sent meanwhile; Record takes none of it,
@@ -271,25 +470,6 @@ private slots:
              qPrintable(QString::number(model->startS())));
   }
 
-  // Item 6: the emulator's --link is listed in the Kit panel's ports, where the guide says to
-  // start it (the temporary folder); its folder's links are found wherever it is.
-  void emulatorLink_isListed() {
-    QCOMPARE(device::ptyLinksIn(dir_.path()).size(), 1);
-    QCOMPARE(device::ptyLinksIn(dir_.path()).front().path, QFileInfo(link_).absoluteFilePath());
-    const QString inTmp =
-        QDir(QDir::tempPath())
-            .filePath(QStringLiteral("gaittracker-test-kit-%1").arg(QCoreApplication::applicationPid()));
-    QFile::remove(inTmp);
-    QVERIFY(QFile::link(QString::fromStdString(emu_->emulator.slavePaths().front()), inTmp));
-    w_->live()->refreshPorts();
-    auto* ports = w_->live()->findChild<QComboBox*>();
-    QVERIFY(ports);
-    const int i = ports->findData(inTmp);
-    QFile::remove(inTmp);
-    QVERIFY2(i >= 0, qPrintable(inTmp));
-    QVERIFY(ports->itemText(i).contains(QStringLiteral("kit emulator")));
-  }
-
   void closeWhileRecording_asksFirst() {
     SessionModel* model = w_->model();
     w_->live()->startRecording();
@@ -316,6 +496,7 @@ private slots:
   void cleanupTestCase() {
     w_.reset();
     emu_.reset();
+    QFile::remove(link_);
   }
 };
 
