@@ -257,7 +257,12 @@ private slots:
     }
     // On to the standing at the walk's end (56.1 s of the demo), before the kit's loop starts
     // the demo again.
-    QTRY_VERIFY_WITH_TIMEOUT(sent.lastCounter.load() >= 5650, 120000);
+    // The last 2.5 s of walking with events processed, then to the standing on this thread alone:
+    // a GUI stall could otherwise miss the 0.5 s (of the wall clock) before the loop's restart.
+    QTRY_VERIFY_WITH_TIMEOUT(sent.lastCounter.load() >= 5400, 120000);
+    while (sent.lastCounter.load() < 5650 && sent.lastCounter.load() >= 5400)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    QVERIFY2(sent.lastCounter.load() >= 5650, "the kit's loop started the demo again before Stop");
     QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
     live->stopRecording();
     QVERIFY(loaded.wait(60000));
