@@ -297,7 +297,12 @@ void ParameterPanel::rebuild() {
     setNorm(row, norm);
   }
   setValue(addRow(tr("Cadence (steps/min)")), kFirst, number(r.cadenceStepsMin, 0), r.cadenceStepsMin, std::nullopt);
-  setValue(addRow(tr("Distance (m)")), kFirst, number(r.distanceM, 1), r.distanceM, std::nullopt);
+  // Walking across a gap in the samples was not measured: the figure says it leaves that out.
+  const QString distance = r.distanceNotMeasured.empty() ? number(r.distanceM, 1)
+                                                         : tr("%1 (not measured across %n gap(s))", nullptr,
+                                                              static_cast<int>(r.distanceNotMeasured.size()))
+                                                               .arg(number(r.distanceM, 1));
+  setValue(addRow(tr("Distance (m)")), kFirst, distance, r.distanceM, std::nullopt);
   if (const auto walk = clinical::longWalk(r); walk && std::isfinite(walk->sixMinuteDistanceM)) {
     const int row = addRow(tr("Distance in six minutes (m)"));
     const clinical::Norm norm = clinical::sixMinuteWalkNorm();

@@ -74,8 +74,12 @@ void printSummary(const std::string& input, const Recording& recording, const An
   }
   std::cout << "limb lengths: thigh " << fixed(r.limbs.thighM, 3, "m") << ", shank " << fixed(r.limbs.shankM, 3, "m")
             << " (" << valueSourceName(r.limbs.source) << ")\n";
-  std::cout << "distance " << fixed(r.distanceM, 2, "m") << ", speed " << fixed(r.walkingSpeedMS, 2, "m/s")
-            << ", cadence " << fixed(r.cadenceStepsMin, 1, "steps/min") << "\n";
+  std::cout << "distance " << fixed(r.distanceM, 2, "m");
+  // A gap inside the walking: what was walked across it is not in the distance (nor the speed).
+  if (!r.distanceNotMeasured.empty())
+    std::cout << " (not measured across " << r.distanceNotMeasured.size() << " gap(s) inside the walking)";
+  std::cout << ", speed " << fixed(r.walkingSpeedMS, 2, "m/s") << ", cadence "
+            << fixed(r.cadenceStepsMin, 1, "steps/min") << "\n";
   if (!r.warnings.empty()) {
     std::cout << "warnings (" << r.warnings.size() << "):\n";
     for (const std::string& w : r.warnings) std::cout << "  " << w << "\n";

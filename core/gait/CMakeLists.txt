@@ -20,6 +20,8 @@ add_library(gt_gait STATIC
   streaming.cpp
   params.cpp
   tracking.cpp
+  bouts.cpp
+  calibration.cpp
   pipeline.cpp
 )
 target_include_directories(gt_gait PUBLIC ${PROJECT_SOURCE_DIR})

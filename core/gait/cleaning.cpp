@@ -61,6 +61,7 @@ StandingCalibration StandingDetector::make(std::size_t endPosition) const {
   const std::size_t keep = std::max(run_.size() / 2, run_.size() > margin ? run_.size() - margin : std::size_t{1});
   c.endFrame = std::min(endPosition, runBegin_ + keep);
   c.durationS = static_cast<double>(c.endFrame - c.beginFrame) / rateHz_;
+  c.stillS = static_cast<double>(std::max(endPosition, runBegin_) - runBegin_) / rateHz_;
   for (int s = 0; s < kSegmentCount; ++s) {
     Eigen::Vector3d g = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < keep && k < run_.size(); ++k) {

@@ -19,7 +19,11 @@ namespace gt {
 struct CleaningParams {
   double preferredStandingS = 5.0; // the paper asks for 5 s
   double minStandingS = 2.0;       // shorter than this: calibrate anyway, with a warning
-  double stillWindowS = 0.5;       // window over which stillness is judged
+  // A standing counts as the guide's preferredStandingS when it is still for that long less
+  // this (s): a clinician counting five seconds aloud, and the still window's own edges, vary
+  // by about half a second; shorter standings calibrate with a warning (calibration.h).
+  double standingToleranceS = 0.5;
+  double stillWindowS = 0.5; // window over which stillness is judged
   // Stillness thresholds on the window's standard deviation (per axis, worst axis). A person
   // standing sways; these are far above sensor noise (0.01 deg/s/sqrt(Hz), 300 ug/sqrt(Hz))
   // and far below walking (shank rates of several rad/s).
@@ -36,8 +40,9 @@ struct StandingCalibration {
   bool found = false;         // a still stretch at the start, however short
   std::size_t beginFrame = 0; // positions in Recording::frames, [begin, end)
   std::size_t endFrame = 0;
-  double durationS = 0.0;
-  std::array<Eigen::Vector3d, kSegmentCount> gyrBiasRadS{};      // mean rate while still
+  double durationS = 0.0;                                   // of [begin, end): the still run less its settling end
+  double stillS = 0.0;                                      // how long the sensors were still, to the first movement
+  std::array<Eigen::Vector3d, kSegmentCount> gyrBiasRadS{}; // mean rate while still
   std::array<Eigen::Vector3d, kSegmentCount> gravitySensorMs2{}; // mean specific force while still
 };
 

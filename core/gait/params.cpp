@@ -42,6 +42,10 @@ std::vector<std::pair<std::string, std::string>> describeParams(const PipelinePa
   std::vector<std::pair<std::string, std::string>> d;
   d.emplace_back("cleaning.preferred_standing_s", num(p.cleaning.preferredStandingS));
   d.emplace_back("cleaning.min_standing_s", num(p.cleaning.minStandingS));
+  d.emplace_back("cleaning.standing_tolerance_s", num(p.cleaning.standingToleranceS));
+  d.emplace_back("bouts.max_gap_cycles", num(p.bouts.maxGapCycles));
+  d.emplace_back("bouts.max_stop_s", num(p.bouts.maxStopS));
+  d.emplace_back("bouts.fallback_cycle_s", num(p.bouts.fallbackCycleS));
   d.emplace_back("cleaning.low_pass_cutoff_hz", num(p.cleaning.lowPassCutoffHz));
   d.emplace_back("cleaning.zero_phase_offline", p.cleaning.zeroPhaseOffline ? "true" : "false");
   d.emplace_back("orientation.method", p.orientation.method == OrientationMethod::PaperComplementary

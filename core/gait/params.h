@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/gait/alignment.h"
+#include "core/gait/bouts.h"
 #include "core/gait/cleaning.h"
 #include "core/gait/events.h"
 #include "core/gait/orientation.h"
@@ -21,6 +22,7 @@ struct PipelineParams {
   AlignmentParams alignment;
   EventParams events;
   SpatialParams spatial;
+  BoutParams bouts;
   SubjectInfo subject;
 
   // The paper's method as written, stage by stage, for the ablation benchmark.

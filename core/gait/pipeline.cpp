@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/gait/pipeline.h"
 #include "core/gait/alignment.h"
+#include "core/gait/bouts.h"
+#include "core/gait/calibration.h"
 #include "core/gait/footprints.h"
 #include "core/gait/legs.h"
 #include "core/gait/lengths.h"
@@ -137,6 +139,8 @@ struct Context {
   const std::vector<Eigen::Vector3d>& rightAt; // the walking frame's right, per frame
   double cycleS = 1.1;
   const SensorFaults* faults = nullptr;
+  const WalkingFound* walk = nullptr;
+  const std::vector<SampleBreak>* breaks = nullptr;
 };
 
 // The alignment's first pass: each shank's strides, up to stage 8a, over the frames `tr`
@@ -181,20 +185,72 @@ ShankRefinement refineByShankStrides(const Context& c, const Tracked& tr, PerSeg
   return out;
 }
 
-// The mean of the two feet's own integrated paths, stance to stance (issue 10: the footprint
-// chain through the skeleton broke on real walks).
-double feetPathM(const PerSide<LegTrack>& legs, double rate) {
+// The feet's own integrated steps (frames), stance to stance.
+struct FeetSteps {
   std::array<FootPath, 2> feet;
+  std::array<std::vector<std::pair<std::size_t, std::size_t>>, 2> frames; // [begin, end] per step
+};
+FeetSteps feetStepsOf(const PerSide<LegTrack>& legs, double rate) {
+  FeetSteps out;
   for (Side side : kBothSides) {
-    FootPath& foot = at(feet, side);
+    FootPath& foot = at(out.feet, side);
     for (const StanceToStance& integ : legs[side].integrations) {
       const Eigen::Vector3d stepM = integ.endFlatM - integ.startFlatM;
       foot.stepsM.push_back(integ.valid ? Eigen::Vector3d(stepM.x(), stepM.y(), 0.0).norm() : kNaN);
       foot.beginS.push_back(static_cast<double>(integ.begin) / rate);
       foot.endS.push_back(static_cast<double>(integ.end) / rate);
+      at(out.frames, side).emplace_back(integ.begin, integ.end);
+    }
+  }
+  return out;
+}
+
+// The mean of the two feet's paths over the steps that end in [fromFrame, toFrame) and span no
+// break in the samples (what spans one was not measured).
+double feetPathM(const FeetSteps& steps, const std::vector<SampleBreak>& breaks, std::size_t fromFrame,
+                 std::size_t toFrame) {
+  std::array<FootPath, 2> feet;
+  for (std::size_t f = 0; f < 2; ++f) {
+    for (std::size_t j = 0; j < steps.feet[f].stepsM.size(); ++j) {
+      const auto [b, e] = steps.frames[f][j];
+      if (e < fromFrame || e >= toFrame || breakBetween(breaks, b, e)) continue;
+      feet[f].stepsM.push_back(steps.feet[f].stepsM[j]);
+      feet[f].beginS.push_back(steps.feet[f].beginS[j]);
+      feet[f].endS.push_back(steps.feet[f].endS[j]);
     }
   }
   return walkedDistanceM(feet);
+}
+
+// The distance walked (issue 10: the mean of the two feet's own paths), summed over the
+// stretches between breaks in the samples, and each bout's own (docs/definitions.md).
+double walkedDistance(const Context& c, const PerSide<LegTrack>& legs, AnalysisResult& result) {
+  const FeetSteps steps = feetStepsOf(legs, c.rec.rateHz);
+  const std::vector<SampleBreak>& breaks = *c.breaks;
+  double total = kNaN;
+  std::size_t from = 0;
+  for (std::size_t i = 0; i <= breaks.size(); ++i) {
+    const std::size_t to = i < breaks.size() ? breaks[i].beforeFrame : c.o.n;
+    const double d = feetPathM(steps, breaks, from, to);
+    if (std::isfinite(d)) total = (std::isfinite(total) ? total : 0.0) + d;
+    from = to;
+  }
+  const std::vector<Bout>& bouts = c.walk->allBouts;
+  for (std::size_t i = 0; i < bouts.size() && i < result.bouts.size(); ++i) {
+    // A bout's steps end after the previous bout's last frame (its first starts from standing).
+    const std::size_t begin = i == 0 ? 0 : bouts[i - 1].lastFrame + 1;
+    const std::size_t end = i + 1 < bouts.size() ? bouts[i].lastFrame + 1 : c.o.n;
+    if (result.bouts[i].analysed) result.bouts[i].distanceM = feetPathM(steps, breaks, begin, end);
+  }
+  for (const SampleBreak& b : breaks) {
+    if (!c.walking[b.beforeFrame - 1] || !c.walking[b.beforeFrame]) continue;
+    result.distanceNotMeasured.push_back({b.startS, b.endS});
+    result.warnings.push_back("the distance walked across the " +
+                              std::string(b.kind == BoutEnd::Gap ? "gap in the samples" : "counter restart") +
+                              " from " + fmt(b.startS, 2) + " to " + fmt(b.endS, 2) +
+                              " s is not measured: the distance and the speed leave it out");
+  }
+  return total;
 }
 
 // Stages 5-10 over the whole recording, into `result`: turns, angles, events, strides, limb
@@ -217,8 +273,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.hipWidthSource = hip.source;
   const std::vector<StrideRef> refs = pairStrides(stancesOf(legs), rate, params.events);
   const LengthEquations equations = lengthEquations(legs, refs, angles, f.walkingHeadingRad(), hip.widthM);
-  const LimbLengthEstimate lengths =
-      estimateLimbLengths(equations.rows, params.subject, !result.walkingBouts.empty(), sp);
+  const LimbLengthEstimate lengths = estimateLimbLengths(equations.rows, params.subject, !c.walk->bouts.empty(), sp);
   result.limbs = lengths.limbs;
   result.warnings.insert(result.warnings.end(), lengths.warnings.begin(), lengths.warnings.end());
   const BodyDimensions body{result.limbs.thighM, result.limbs.shankM, hip.widthM};
@@ -233,7 +288,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.standingKneeSource = kneeEntered ? ValueSource::Entered : ValueSource::Population;
   result.poses = skeletonOverTime(sk, angles, legs, footprints, body, standingKneeRad);
   const double distanceM =
-      sp.distanceFromFootPaths ? feetPathM(legs, rate) : footprintPathM(stancesOf(legs), footprints);
+      sp.distanceFromFootPaths ? walkedDistance(c, legs, result) : footprintPathM(stancesOf(legs), footprints);
   const GaitSummary summary = summariseGait(result.strides, result.events, result.walkingBouts, distanceM);
   result.summary = summary.summary;
   result.symmetry = summary.symmetry;
@@ -247,6 +302,45 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
 
 void append(std::vector<std::string>& to, const std::vector<std::string>& from) {
   to.insert(to.end(), from.begin(), from.end());
+}
+
+// Stage 2 and the breaks in the samples.
+struct Calibrated {
+  std::vector<CalibrationSegment> segments;
+  std::vector<SampleBreak> breaks;
+};
+Calibrated calibrate(const Recording& rec, Oriented& o, const PipelineParams& params, AnalysisResult& result) {
+  const std::vector<bool> restarts = restartsBefore(rec);
+  const FirstWalking first = firstWalking(rec, params.events);
+  Calibrated out{calibrationSegments(rec, restarts, first.walking, params.cleaning),
+                 sampleBreaks(o.timeS, restarts, rec.rateHz, first.cycleS, params.bouts)};
+  for (const CalibrationSegment& seg : out.segments) append(result.warnings, seg.warnings);
+  const auto used = std::find_if(out.segments.begin(), out.segments.end(),
+                                 [](const CalibrationSegment& seg) { return seg.standing.found; });
+  if (used != out.segments.end()) {
+    const StandingCalibration& standing = used->standing;
+    result.standing =
+        Interval{o.timeS[std::min(standing.beginFrame, o.n - 1)], o.timeS[std::min(standing.endFrame, o.n) - 1]};
+    o.standEnd = std::max<std::size_t>(1, std::min(standing.endFrame, o.n)) - 1;
+  }
+  return out;
+}
+
+// Every bout (analysed or not) into the result, with what calibrated it and what ended it.
+void describeBouts(const WalkingFound& walk, const Calibrated& cal, const Oriented& o, AnalysisResult& result) {
+  for (std::size_t i = 0; i < walk.allBouts.size(); ++i) {
+    const Bout& b = walk.allBouts[i];
+    result.walkingBouts.push_back(Interval{o.timeS[b.firstFrame], o.timeS[b.lastFrame]});
+    BoutDetail d;
+    d.endsAt = b.endsAt;
+    d.analysed = walk.boutAnalysed[i];
+    d.calibration = calibrationOf(cal.segments, b.lastFrame, o.timeS);
+    result.bouts.push_back(d);
+    if (!d.analysed) {
+      result.warnings.push_back("the walking from " + fmt(o.timeS[b.firstFrame]) + " to " + fmt(o.timeS[b.lastFrame]) +
+                                " s is not analysed: no standing still before it calibrated the sensors");
+    }
+  }
 }
 
 } // namespace
@@ -266,12 +360,8 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   const SensorFaults faults = findSensorFaults(rec);
   append(result.warnings, faults.warnings);
 
-  // Stage 2: the standing period and the gyroscope offsets (Sec. 5.2.1).
-  const StandingCalibration standing = detectStanding(rec, params.cleaning);
-  append(result.warnings, standingWarnings(standing, params.cleaning));
-  result.standing =
-      Interval{o.timeS[std::min(standing.beginFrame, o.n - 1)], o.timeS[std::min(standing.endFrame, o.n) - 1]};
-  o.standEnd = std::max<std::size_t>(1, std::min(standing.endFrame, o.n)) - 1;
+  // Stage 2: which standing calibrates which samples, and its gyroscope offsets (Sec. 5.2.1).
+  const Calibrated cal = calibrate(rec, o, params, result);
   // The paper low-passes everything before the orientation filter; ours integrates raw rates.
   const std::vector<Frame> filteredFrames =
       params.cleaning.filterBeforeOrientation
@@ -282,12 +372,12 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
 
   // Stage 3: each sensor's local frame to its reference frame (Sec. 4.1.1).
   for (Segment s : kAllSegments) {
-    orientSensor(o, frames, standing, params.orientation, rate, s);
+    orientSensor(o, frames, cal.segments, cal.breaks, params.orientation, rate, s);
     report(progress, 0.05 + 0.06 * static_cast<double>(index(s) + 1), "orientation");
   }
-  const WalkingFound walk = findWalking(o, frames, rate, params.events);
-  result.walkingBouts = walk.bouts;
-  if (result.walkingBouts.empty()) result.warnings.push_back("no walking found in the recording");
+  const WalkingFound walk = findWalking(o, frames, rate, params.events, cal.segments, cal.breaks, params.bouts);
+  describeBouts(walk, cal, o, result);
+  if (walk.bouts.empty()) result.warnings.push_back("no walking found in the recording");
 
   // Stage 4: reference frames to the global frame (Sec. 4.1.2, 5.2.2).
   const AlignmentWindow align = chooseAlignmentWindow(o, frames, walk, rate, params);
@@ -305,7 +395,8 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   const HeadingTrack heading = trackWalkingHeading(twist.values, align.used, cycle.cycleS, rate, params.alignment);
   std::vector<Eigen::Vector3d> rightAt(o.n);
   for (std::size_t k = 0; k < o.n; ++k) rightAt[k] = rightOf(heading.walkingRad[k]);
-  const Context context{rec, o, params, walk.walking, twist, align.used, heading, rightAt, cycle.cycleS, &faults};
+  const Context context{rec,     o,       params,       walk.walking, twist, align.used,
+                        heading, rightAt, cycle.cycleS, &faults,      &walk, &cal.breaks};
   const bool refine = params.alignment.strideRefinesShanks && align.window.has_value();
   PerSide<std::optional<Eigen::Vector3d>> leverArms; // found by the first pass, kept by the second
   if (refine) {

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,6 +149,26 @@ struct Interval {
   double endS = kNaN;
 };
 
+// What ended a walking bout (core/gait/bouts.h, docs/definitions.md).
+enum class BoutEnd : int { RecordingEnd = 0, Stop = 1, Gap = 2, CounterRestart = 3 };
+std::string_view boutEndName(BoutEnd e); // end, stop, gap, counter_restart
+std::optional<BoutEnd> boutEndFromName(std::string_view name);
+
+// The standing still that calibrated a bout: the gyroscope offsets and the initial attitude.
+struct Calibration {
+  bool found = false;     // false: no standing still before the bout, which is not analysed
+  Interval standing;      // the still stretch used (NaN when none)
+  double durationS = 0.0; // how long it was still (the guide asks 5 s; shorter is warned)
+};
+
+// One per entry of AnalysisResult::walkingBouts, in the same order.
+struct BoutDetail {
+  BoutEnd endsAt = BoutEnd::RecordingEnd;
+  bool analysed = true; // false: no usable standing before it; no events, strides or distance
+  Calibration calibration;
+  double distanceM = kNaN; // walked within the bout (NaN: not measured)
+};
+
 // Values no sensor measures. The analysis says where each came from.
 struct SubjectInfo {
   double thighLengthM = kNaN; // entered lengths replace the estimate
@@ -163,6 +184,8 @@ struct AnalysisResult {
   double t0S = 0.0;
   Interval standing; // the standing-still period used for calibration
   std::vector<Interval> walkingBouts;
+  std::vector<BoutDetail> bouts;             // per walking bout, same order (empty in old files)
+  std::vector<Interval> distanceNotMeasured; // gaps inside walking: distanceM leaves them out
   LimbLengths limbs;
   double hipWidthM = kNaN;
   ValueSource hipWidthSource = ValueSource::Population;

@@ -202,37 +202,58 @@ std::vector<std::string> gapWarnings(const Recording& rec) {
           " s missing in all: strides across a gap are flagged 'gap'"};
 }
 
-std::vector<std::string> standingWarnings(const StandingCalibration& standing, const CleaningParams& params) {
-  if (!standing.found) {
-    return {"no standing-still period at the start: the gyroscope offsets are unknown and the "
-            "initial attitude is a guess; record standing still for 5 s before walking"};
+FirstWalking firstWalking(const Recording& rec, const EventParams& params) {
+  const std::size_t n = rec.frames.size();
+  std::vector<double> leftRate(n), rightRate(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    leftRate[k] = vec(rec.frames[k].imuOf(Segment::LeftShank).gyrSensorRadS).norm();
+    rightRate[k] = vec(rec.frames[k].imuOf(Segment::RightShank).gyrSensorRadS).norm();
   }
-  if (standing.durationS < params.minStandingS) {
-    return {"standing still lasted only " + fmt(standing.durationS) + " s at the start (at least " +
-            fmt(params.minStandingS) +
-            " s needed, 5 s recommended): gyroscope offsets "
-            "and the initial attitude are less accurate"};
-  }
-  return {};
+  FirstWalking out;
+  out.walking = detectWalking(leftRate, rightRate, rec.rateHz, params);
+  out.cycleS = estimateCycleS(leftRate, out.walking, rec.rateHz, params);
+  return out;
 }
 
-// Stage 3 for one sensor: its local frame to its reference frame (Sec. 4.1.1), per frame.
-void orientSensor(Oriented& o, const std::vector<Frame>& frames, const StandingCalibration& standing,
-                  const OrientationParams& params, double rate, Segment s) {
+// Stage 3 for one sensor: its local frame to its reference frame (Sec. 4.1.1), per frame. Each
+// calibration segment starts the filter again from its own standing; across a gap that breaks
+// a bout the attitude is held, not integrated (one rate sample cannot stand for a stride of
+// rotation), and the accelerometer brings the tilt back.
+void orientSensor(Oriented& o, const std::vector<Frame>& frames, const std::vector<CalibrationSegment>& segments,
+                  const std::vector<SampleBreak>& breaks, const OrientationParams& params, double rate, Segment s) {
   OrientationFilter filter(params, rate);
-  filter.reset(at(standing.gravitySensorMs2, s), at(standing.gyrBiasRadS, s));
-  o.gravityMs2[s] = at(standing.gravitySensorMs2, s).norm();
-  if (!(o.gravityMs2[s] > 0.5 * kGravityMs2 && o.gravityMs2[s] < 1.5 * kGravityMs2)) o.gravityMs2[s] = kGravityMs2;
-  o.sensorToRef[s].resize(o.n);
-  o.gyrBiasRadS[s].resize(o.n);
-  for (std::size_t k = 0; k < o.n; ++k) {
-    filter.update(vec(frames[k].imuOf(s).gyrSensorRadS), vec(frames[k].imuOf(s).accSensorMs2), o.dtS[k]);
-    o.sensorToRef[s][k] = filter.orientation().cast<float>();
-    o.gyrBiasRadS[s][k] = filter.diagnostics().gyrBiasRadS.cast<float>();
+  o.sensorToRef[s].assign(o.n, Eigen::Quaternionf::Identity());
+  o.gyrBiasRadS[s].assign(o.n, Eigen::Vector3f::Zero());
+  o.gravityMs2[s] = kGravityMs2;
+  bool gravitySet = false;
+  std::vector<bool> hold(o.n, false);
+  for (const SampleBreak& b : breaks) hold[b.beforeFrame] = true;
+  for (const CalibrationSegment& seg : segments) {
+    const StandingCalibration& standing = seg.standing;
+    if (!standing.found) continue; // not analysed: left at the identity
+    filter.reset(at(standing.gravitySensorMs2, s), at(standing.gyrBiasRadS, s));
+    if (!gravitySet) {
+      const double g = at(standing.gravitySensorMs2, s).norm();
+      if (g > 0.5 * kGravityMs2 && g < 1.5 * kGravityMs2) o.gravityMs2[s] = g;
+      gravitySet = true;
+    }
+    const std::size_t from = seg.startsStanding ? seg.beginFrame : standing.beginFrame;
+    for (std::size_t k = seg.beginFrame; k < from; ++k) {
+      o.sensorToRef[s][k] = filter.orientation().cast<float>();
+      o.gyrBiasRadS[s][k] = filter.diagnostics().gyrBiasRadS.cast<float>();
+    }
+    for (std::size_t k = from; k < seg.endFrame; ++k) {
+      const double dtS = k == from || hold[k] ? 1.0 / rate : o.dtS[k];
+      filter.update(vec(frames[k].imuOf(s).gyrSensorRadS), vec(frames[k].imuOf(s).accSensorMs2), dtS);
+      o.sensorToRef[s][k] = filter.orientation().cast<float>();
+      o.gyrBiasRadS[s][k] = filter.diagnostics().gyrBiasRadS.cast<float>();
+    }
   }
 }
 
-WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, double rate, const EventParams& params) {
+WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, double rate, const EventParams& params,
+                         const std::vector<CalibrationSegment>& segments, const std::vector<SampleBreak>& breaks,
+                         const BoutParams& boutParams) {
   WalkingFound out;
   std::vector<double> leftRate(o.n), rightRate(o.n);
   for (std::size_t k = 0; k < o.n; ++k) {
@@ -243,15 +264,17 @@ WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, do
     }
   }
   out.walking = detectWalking(leftRate, rightRate, rate, params);
-  const std::vector<bool>& walking = out.walking;
-  for (std::size_t k = 0; k < o.n;) {
-    if (!walking[k]) {
-      ++k;
-      continue;
-    }
-    const std::size_t b = k;
-    while (k < o.n && walking[k]) ++k;
-    out.bouts.push_back(Interval{o.timeS[b], o.timeS[k - 1]});
+  out.allBouts = walkingBouts(out.walking, o.timeS, breaks, boutParams);
+  // Walking before its segment's calibration is not analysed: the later stages do not see it.
+  for (const CalibrationSegment& seg : segments) {
+    for (std::size_t k = seg.beginFrame; k < std::min(seg.analysedFrom(), seg.endFrame); ++k) out.walking[k] = false;
+  }
+  for (const Bout& b : out.allBouts) {
+    const bool analysed =
+        std::any_of(out.walking.begin() + static_cast<std::ptrdiff_t>(b.firstFrame),
+                    out.walking.begin() + static_cast<std::ptrdiff_t>(b.lastFrame + 1), [](bool w) { return w; });
+    out.boutAnalysed.push_back(analysed);
+    if (analysed) out.bouts.push_back(Interval{o.timeS[b.firstFrame], o.timeS[b.lastFrame]});
   }
   out.leftShankRateRadS = std::move(leftRate);
   return out;

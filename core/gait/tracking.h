@@ -6,6 +6,8 @@
 #pragma once
 
 #include "core/gait/alignment.h"
+#include "core/gait/bouts.h"
+#include "core/gait/calibration.h"
 #include "core/gait/cleaning.h"
 #include "core/gait/events.h"
 #include "core/gait/params.h"
@@ -42,10 +44,20 @@ struct Tracked {
 
 // Walking bouts, from the shanks' activity (rate magnitudes need no frame).
 struct WalkingFound {
-  std::vector<bool> walking;             // per frame
+  std::vector<bool> walking;             // per frame, only where it is analysed
   std::vector<double> leftShankRateRadS; // bias-corrected rate magnitude, per frame
-  std::vector<Interval> bouts;
+  std::vector<Interval> bouts;           // the analysed bouts
+  std::vector<Bout> allBouts;            // every bout (bouts.h), analysed or not
+  std::vector<bool> boutAnalysed;        // per entry of allBouts
 };
+
+// Walking and the gait cycle from the raw shank rates, before any orientation: they choose
+// the calibration (calibration.h) and the gap rule of the bouts (bouts.h), which stage 3 needs.
+struct FirstWalking {
+  std::vector<bool> walking;
+  double cycleS = kNaN;
+};
+FirstWalking firstWalking(const Recording& rec, const EventParams& params);
 
 // Stage 4's window: a straight walk that spans whole gait cycles too (the cycle here comes from
 // the shank's rate of turning, which needs no frame), else the plain one, else the first
@@ -67,17 +79,20 @@ struct GaitCycle {
 // AnalysisError for a recording shorter than 3 s.
 Oriented frameTiming(const Recording& rec);
 std::vector<std::string> gapWarnings(const Recording& rec);
-std::vector<std::string> standingWarnings(const StandingCalibration& standing, const CleaningParams& params);
 
 // The filtered copy of a recording's samples: the paper low-passes everything before the
 // orientation filter; ours keeps the raw rates for integration.
 std::vector<Frame> lowPassed(const Recording& rec, double cutoffHz, bool zeroPhase);
 
-// Stage 3 for sensor `s`: its local frame to its reference frame (Sec. 4.1.1), per frame, into `o`.
-void orientSensor(Oriented& o, const std::vector<Frame>& frames, const StandingCalibration& standing,
-                  const OrientationParams& params, double rateHz, Segment s);
+// Stage 3 for sensor `s`: its local frame to its reference frame (Sec. 4.1.1), per frame, into
+// `o`, each calibration segment from its own standing, the attitude held across `breaks`.
+void orientSensor(Oriented& o, const std::vector<Frame>& frames, const std::vector<CalibrationSegment>& segments,
+                  const std::vector<SampleBreak>& breaks, const OrientationParams& params, double rateHz, Segment s);
 
-WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, double rateHz, const EventParams& params);
+// The walking frames and the bouts (bouts.h); walking before a segment's calibration is left out.
+WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, double rateHz, const EventParams& params,
+                         const std::vector<CalibrationSegment>& segments, const std::vector<SampleBreak>& breaks,
+                         const BoutParams& boutParams);
 
 AlignmentWindow chooseAlignmentWindow(const Oriented& o, const std::vector<Frame>& frames, const WalkingFound& walk,
                                       double rateHz, const PipelineParams& params);

@@ -54,6 +54,23 @@ std::uint32_t qualityFlagFromName(std::string_view name) {
   return 0;
 }
 
+std::string_view boutEndName(BoutEnd e) {
+  switch (e) {
+  case BoutEnd::RecordingEnd: return "end";
+  case BoutEnd::Stop: return "stop";
+  case BoutEnd::Gap: return "gap";
+  case BoutEnd::CounterRestart: return "counter_restart";
+  }
+  return "end";
+}
+
+std::optional<BoutEnd> boutEndFromName(std::string_view name) {
+  for (BoutEnd e : {BoutEnd::RecordingEnd, BoutEnd::Stop, BoutEnd::Gap, BoutEnd::CounterRestart}) {
+    if (boutEndName(e) == name) return e;
+  }
+  return std::nullopt;
+}
+
 std::string_view valueSourceName(ValueSource s) {
   switch (s) {
   case ValueSource::Estimated: return "estimated";

@@ -113,6 +113,10 @@ struct Recording {
   std::array<SensorRange, kSegmentCount> ranges{};
   std::map<std::string, std::string> metadata; // free-form `# key: value` lines of the source
   std::vector<std::string> warnings;           // what the reader or resampler had to say
+  // Grid index of the first frame after each restart of the device's sample counter, in order:
+  // the device's time base was lost there, so the samples on either side are not one stream
+  // (the analysis splits bouts and calibrates again there).
+  std::vector<std::int64_t> counterRestartIndices;
 
   double timeS(std::size_t k) const { return t0S + static_cast<double>(frames[k].index) / rateHz; }
   double timeOfIndexS(std::int64_t gridIndex) const { return t0S + static_cast<double>(gridIndex) / rateHz; }

@@ -8,6 +8,7 @@
 #include <array>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 namespace gt::io {
 
@@ -92,6 +93,24 @@ void writeInterval(json::Writer& w, const gt::Interval& interval) {
   w.endObject();
 }
 
+// What calibrated a bout and what ended it (docs/formats.md), inside its walking_bouts element.
+void writeBoutDetail(json::Writer& w, const gt::BoutDetail& d) {
+  w.key("ends_at");
+  w.value(gt::boutEndName(d.endsAt));
+  w.key("analysed");
+  w.value(d.analysed);
+  w.key("distance_m");
+  w.value(d.distanceM);
+  w.key("calibration");
+  w.beginObject();
+  w.key("found");
+  w.value(d.calibration.found);
+  writeNumbers(w, d.calibration.standing, kIntervalNumbers);
+  w.key("duration_s");
+  w.value(d.calibration.durationS);
+  w.endObject();
+}
+
 // ---- reading ----
 
 class Reader {
@@ -162,6 +181,27 @@ public:
     }
     fail(v, quoted(key) + " must be \"estimated\", \"entered\", \"population\" or \"provisional\"");
   }
+  bool has(const json::Value& object, std::string_view key) const {
+    return std::any_of(object.members.begin(), object.members.end(),
+                       [&](const json::Member& m) { return m.key == key; });
+  }
+  bool boolean(const json::Value& parent, std::string_view key) const {
+    return require(member(parent, key), json::Value::Type::Bool, quoted(key)).boolean;
+  }
+  gt::BoutDetail boutDetail(const json::Value& bout) const {
+    gt::BoutDetail d;
+    const json::Value& end = member(bout, "ends_at");
+    const std::optional<gt::BoutEnd> e = gt::boutEndFromName(require(end, json::Value::Type::String, "'ends_at'").text);
+    if (!e) fail(end, "'ends_at' must be \"end\", \"stop\", \"gap\" or \"counter_restart\"");
+    d.endsAt = *e;
+    d.analysed = boolean(bout, "analysed");
+    d.distanceM = number(bout, "distance_m");
+    const json::Value& cal = require(member(bout, "calibration"), json::Value::Type::Object, "'calibration'");
+    d.calibration.found = boolean(cal, "found");
+    numbers(cal, d.calibration.standing, kIntervalNumbers);
+    d.calibration.durationS = number(cal, "duration_s");
+    return d;
+  }
   gt::Interval interval(const json::Value& v, std::string_view what) const {
     gt::Interval interval;
     numbers(require(v, json::Value::Type::Object, what), interval, kIntervalNumbers);
@@ -201,7 +241,16 @@ void writeAnalysisJson(const gt::AnalysisResult& r, const Provenance& provenance
   writeInterval(w, r.standing);
   w.key("walking_bouts");
   w.beginArray();
-  for (const gt::Interval& bout : r.walkingBouts) writeInterval(w, bout);
+  for (std::size_t i = 0; i < r.walkingBouts.size(); ++i) {
+    w.beginObject();
+    writeNumbers(w, r.walkingBouts[i], kIntervalNumbers);
+    if (i < r.bouts.size()) writeBoutDetail(w, r.bouts[i]);
+    w.endObject();
+  }
+  w.endArray();
+  w.key("distance_not_measured");
+  w.beginArray();
+  for (const gt::Interval& gap : r.distanceNotMeasured) writeInterval(w, gap);
   w.endArray();
 
   w.key("limb_lengths_m");
@@ -334,6 +383,12 @@ gt::AnalysisResult parseAnalysisJson(std::string_view text, std::string_view nam
   r.standing = in.interval(in.member(root, "standing"), "'standing'");
   for (const json::Value& item : in.array(root, "walking_bouts")) {
     r.walkingBouts.push_back(in.interval(item, "each element of 'walking_bouts'"));
+    // Files written before bouts carried their calibration have the interval alone.
+    if (in.has(item, "ends_at")) r.bouts.push_back(in.boutDetail(item));
+  }
+  if (in.has(root, "distance_not_measured")) {
+    for (const json::Value& item : in.array(root, "distance_not_measured"))
+      r.distanceNotMeasured.push_back(in.interval(item, "each element of 'distance_not_measured'"));
   }
 
   const json::Value& limbs = in.object(root, "limb_lengths_m");

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/gait/calibration.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace gt {
+
+namespace {
+
+std::string fmt1(double v) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << v;
+  return s.str();
+}
+
+// The still stretches of frames [begin, end) in time order, up to and including the first that
+// lasts `enoughS` (the search stops there: the usual recording costs no more than before). The
+// detector looks for a still stretch near where it starts, so it starts again after each.
+std::vector<StandingCalibration> stillStretches(const Recording& rec, std::size_t begin, std::size_t end,
+                                                const CleaningParams& params, double enoughS) {
+  std::vector<StandingCalibration> out;
+  std::size_t from = begin;
+  while (from < end) {
+    StandingDetector detector(params, rec.rateHz);
+    std::optional<StandingCalibration> found;
+    std::size_t k = from;
+    for (; k < end && !found; ++k) {
+      found = detector.push(rec.frames[k], k - from);
+      if (!found && detector.gaveUp()) break;
+    }
+    if (!found && k == end) found = detector.finish();
+    if (!found) {
+      from = k + 1; // nothing still near `from`: look again from here
+      continue;
+    }
+    found->beginFrame += from;
+    found->endFrame += from;
+    out.push_back(*found);
+    if (found->stillS >= enoughS) break; // enough: the first one, when enoughS is 0
+    from = std::max(k, found->endFrame + 1);
+  }
+  return out;
+}
+
+std::string shortWarning(const std::string& where, const StandingCalibration& c, const CleaningParams& params) {
+  // The words (and the trimmed duration) of the warning for a standing below the minimum at
+  // the start of a recording, as before calibration per segment.
+  if (where.empty() && c.durationS < params.minStandingS) {
+    return "standing still lasted only " + fmt1(c.durationS) + " s at the start (at least " +
+           fmt1(params.minStandingS) + " s needed, " + fmt1(params.preferredStandingS) +
+           " s recommended): gyroscope offsets and the initial attitude are less accurate";
+  }
+  return "the standing still that calibrates " + (where.empty() ? std::string("the recording") : where) +
+         " lasted only " + fmt1(c.stillS) + " s (the guide asks " + fmt1(params.preferredStandingS) +
+         " s): gyroscope offsets and the initial attitude are less accurate";
+}
+
+CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_t end, std::size_t firstWalking,
+                             const CleaningParams& params) {
+  CalibrationSegment seg;
+  seg.beginFrame = begin;
+  seg.endFrame = end;
+  const double asked = params.preferredStandingS - params.standingToleranceS;
+  const std::string where =
+      begin == 0 ? std::string() : "the samples after the counter restart at " + fmt1(rec.timeS(begin)) + " s";
+  // The first still stretch, as the live path finds it; when it comes before the walking it is
+  // the standing the protocol asks for, whatever its length (warned when short).
+  std::vector<StandingCalibration> still = stillStretches(rec, begin, end, params, 0.0);
+  if (!still.empty() && still.front().beginFrame < firstWalking) {
+    seg.standing = still.front();
+    seg.startsStanding = true;
+  } else {
+    // Walking first: the first standing that lasts as asked, else the longest.
+    still = stillStretches(rec, begin, end, params, asked);
+    auto chosen =
+        std::find_if(still.begin(), still.end(), [&](const StandingCalibration& c) { return c.stillS >= asked; });
+    if (chosen == still.end())
+      chosen =
+          std::max_element(still.begin(), still.end(), [](const StandingCalibration& x, const StandingCalibration& y) {
+            return x.stillS < y.stillS;
+          });
+    if (chosen == still.end()) {
+      seg.warnings.push_back("no standing still in " + (where.empty() ? std::string("the recording") : where) +
+                             ": its walking is not analysed (the gyroscope offsets and the attitude would be " +
+                             "guesses); record standing still for " + fmt1(params.preferredStandingS) +
+                             " s before walking");
+      seg.standing.beginFrame = seg.standing.endFrame = end;
+      return seg;
+    }
+    seg.standing = *chosen;
+  }
+  if (seg.standing.stillS < asked || seg.standing.durationS < params.minStandingS)
+    seg.warnings.push_back(shortWarning(where, seg.standing, params));
+  return seg;
+}
+
+} // namespace
+
+std::vector<bool> restartsBefore(const Recording& rec) {
+  std::vector<bool> out(rec.frames.size(), false);
+  std::size_t k = 0;
+  for (std::int64_t index : rec.counterRestartIndices) {
+    while (k < rec.frames.size() && rec.frames[k].index < index) ++k;
+    if (k > 0 && k < rec.frames.size()) out[k] = true;
+  }
+  return out;
+}
+
+std::vector<CalibrationSegment> calibrationSegments(const Recording& rec, const std::vector<bool>& restartBefore,
+                                                    const std::vector<bool>& walking, const CleaningParams& params) {
+  std::vector<CalibrationSegment> out;
+  std::size_t begin = 0;
+  const std::size_t n = rec.frames.size();
+  for (std::size_t k = 1; k <= n; ++k) {
+    if (k < n && !restartBefore[k]) continue;
+    std::size_t firstWalking = begin;
+    while (firstWalking < k && !walking[firstWalking]) ++firstWalking;
+    out.push_back(calibrate(rec, begin, k, firstWalking, params));
+    begin = k;
+  }
+  return out;
+}
+
+Calibration calibrationOf(const std::vector<CalibrationSegment>& segments, std::size_t frame,
+                          const std::vector<double>& timeS) {
+  Calibration c;
+  for (const CalibrationSegment& seg : segments) {
+    if (frame < seg.beginFrame || frame >= seg.endFrame) continue;
+    if (!seg.standing.found || frame < seg.standing.beginFrame) return c;
+    c.found = true;
+    c.standing = Interval{timeS[seg.standing.beginFrame], timeS[std::max(seg.standing.endFrame, std::size_t{1}) - 1]};
+    c.durationS = seg.standing.stillS;
+  }
+  return c;
+}
+
+} // namespace gt

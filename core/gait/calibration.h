@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Which standing still calibrates which walking (issue 15 item 2; docs/definitions.md). The
+// samples fall into calibration segments, one per stretch of the device's sample counter
+// (a counter restart starts a new one). When a segment starts from standing, that standing
+// calibrates it, as always. When it starts walking (a recording begun mid-walk, a device that
+// restarted mid-walk), its first standing still that lasts as long as the user guide asks
+// (CleaningParams::preferredStandingS) calibrates the orientation from its start on, else the
+// longest one; the walking before it is not analysed: it would rest on a guessed attitude and
+// unknown gyroscope offsets. A standing shorter than the guide asks is used with a warning that
+// says how long it lasted; a segment without any is not analysed.
+#pragma once
+
+#include "core/gait/cleaning.h"
+#include "core/gait/result.h"
+#include "core/gait/types.h"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace gt {
+
+struct CalibrationSegment {
+  std::size_t beginFrame = 0; // positions in Recording::frames, [begin, end)
+  std::size_t endFrame = 0;
+  StandingCalibration standing; // found == false: nothing in the segment is analysed
+  bool startsStanding = false;  // the standing came before any walking of the segment
+  std::vector<std::string> warnings;
+  // The first frame whose walking is analysed: the segment's start when it starts standing,
+  // else the start of its standing (the segment's end when none was found).
+  std::size_t analysedFrom() const {
+    return !standing.found ? endFrame : startsStanding ? beginFrame : standing.beginFrame;
+  }
+};
+
+// The counter restarts of `rec` as frame positions: true before each first frame after one.
+std::vector<bool> restartsBefore(const Recording& rec);
+
+// The calibration segments of `rec`, split at its counter restarts (`restartBefore`);
+// `walking` is a first walking mask, per frame (from the raw shank rates).
+std::vector<CalibrationSegment> calibrationSegments(const Recording& rec, const std::vector<bool>& restartBefore,
+                                                    const std::vector<bool>& walking, const CleaningParams& params);
+
+// Calibration as AnalysisResult::bouts reports it, for a bout that starts at `frame`.
+Calibration calibrationOf(const std::vector<CalibrationSegment>& segments, std::size_t frame,
+                          const std::vector<double>& timeS);
+
+} // namespace gt
