@@ -45,27 +45,32 @@ std::vector<StandingCalibration> stillStretches(const Recording& rec, std::size_
   return out;
 }
 
-std::string shortWarning(const std::string& where, const StandingCalibration& c, const CleaningParams& params) {
+std::string shortWarning(bool atStart, const std::string& where, double atS, const StandingCalibration& c,
+                         const CleaningParams& params) {
   // The words (and the trimmed duration) of the warning for a standing below the minimum at
   // the start of a recording, as before calibration per segment.
-  if (where.empty() && c.durationS < params.minStandingS) {
+  if (atStart && c.durationS < params.minStandingS) {
     return "standing still lasted only " + fmt1(c.durationS) + " s at the start (at least " +
-           fmt1(params.minStandingS) + " s needed, " + fmt1(params.preferredStandingS) +
-           " s recommended): gyroscope offsets and the initial attitude are less accurate";
+           fmt1(params.minStandingS) +
+           " s needed, 5 s recommended): gyroscope offsets and the initial attitude are less accurate";
   }
-  return "the standing still that calibrates " + (where.empty() ? std::string("the recording") : where) +
-         " lasted only " + fmt1(c.stillS) + " s (the guide asks " + fmt1(params.preferredStandingS) +
+  return "the standing still that calibrates " + where + " (at " + fmt1(atS) + " s)" + " lasted only " +
+         fmt1(c.stillS) + " s (the guide asks " + fmt1(params.preferredStandingS) +
          " s): gyroscope offsets and the initial attitude are less accurate";
 }
 
 CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_t end, std::size_t firstWalking,
-                             const CleaningParams& params) {
+                             std::size_t lastWalking, const CleaningParams& params) {
   CalibrationSegment seg;
   seg.beginFrame = begin;
   seg.endFrame = end;
   const double asked = params.preferredStandingS - params.standingToleranceS;
   const std::string where =
       begin == 0 ? std::string() : "the samples after the counter restart at " + fmt1(rec.timeS(begin)) + " s";
+  const std::string whereNamed = !where.empty() ? where
+                                 : end < rec.frames.size()
+                                     ? "the samples before the counter restart at " + fmt1(rec.timeS(end)) + " s"
+                                     : std::string("the recording");
   // The first still stretch, as the live path finds it; when it comes before the walking it is
   // the standing the protocol asks for, whatever its length (warned when short).
   std::vector<StandingCalibration> still = stillStretches(rec, begin, end, params, 0.0);
@@ -73,8 +78,12 @@ CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_
     seg.standing = still.front();
     seg.startsStanding = true;
   } else {
-    // Walking first: the first standing that lasts as asked, else the longest.
+    // Walking first: the first standing that lasts as asked, else the longest; only one with
+    // walking after it calibrates anything.
     still = stillStretches(rec, begin, end, params, asked);
+    still.erase(std::remove_if(still.begin(), still.end(),
+                               [&](const StandingCalibration& c) { return c.endFrame >= lastWalking; }),
+                still.end());
     auto chosen =
         std::find_if(still.begin(), still.end(), [&](const StandingCalibration& c) { return c.stillS >= asked; });
     if (chosen == still.end())
@@ -83,8 +92,8 @@ CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_
             return x.stillS < y.stillS;
           });
     if (chosen == still.end()) {
-      seg.warnings.push_back("no standing still in " + (where.empty() ? std::string("the recording") : where) +
-                             ": its walking is not analysed (the gyroscope offsets and the attitude would be " +
+      seg.warnings.push_back("no standing still before the walking in " + whereNamed +
+                             ": it is not analysed (the gyroscope offsets and the attitude would be " +
                              "guesses); record standing still for " + fmt1(params.preferredStandingS) +
                              " s before walking");
       seg.standing.beginFrame = seg.standing.endFrame = end;
@@ -93,7 +102,8 @@ CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_
     seg.standing = *chosen;
   }
   if (seg.standing.stillS < asked || seg.standing.durationS < params.minStandingS)
-    seg.warnings.push_back(shortWarning(where, seg.standing, params));
+    seg.warnings.push_back(shortWarning(where.empty() && seg.startsStanding, whereNamed,
+                                        rec.timeS(seg.standing.beginFrame), seg.standing, params));
   return seg;
 }
 
@@ -116,9 +126,11 @@ std::vector<CalibrationSegment> calibrationSegments(const Recording& rec, const 
   const std::size_t n = rec.frames.size();
   for (std::size_t k = 1; k <= n; ++k) {
     if (k < n && !restartBefore[k]) continue;
-    std::size_t firstWalking = begin;
+    std::size_t firstWalking = begin, lastWalking = begin;
     while (firstWalking < k && !walking[firstWalking]) ++firstWalking;
-    out.push_back(calibrate(rec, begin, k, firstWalking, params));
+    for (std::size_t f = firstWalking; f < k; ++f)
+      if (walking[f]) lastWalking = f;
+    out.push_back(calibrate(rec, begin, k, firstWalking, lastWalking, params));
     begin = k;
   }
   return out;
@@ -129,7 +141,7 @@ Calibration calibrationOf(const std::vector<CalibrationSegment>& segments, std::
   Calibration c;
   for (const CalibrationSegment& seg : segments) {
     if (frame < seg.beginFrame || frame >= seg.endFrame) continue;
-    if (!seg.standing.found || frame < seg.standing.beginFrame) return c;
+    if (frame < seg.walkingFrom()) return c;
     c.found = true;
     c.standing = Interval{timeS[seg.standing.beginFrame], timeS[std::max(seg.standing.endFrame, std::size_t{1}) - 1]};
     c.durationS = seg.standing.stillS;

@@ -26,11 +26,14 @@ struct CalibrationSegment {
   StandingCalibration standing; // found == false: nothing in the segment is analysed
   bool startsStanding = false;  // the standing came before any walking of the segment
   std::vector<std::string> warnings;
-  // The first frame whose walking is analysed: the segment's start when it starts standing,
+  // The first frame whose orientation is tracked: the segment's start when it starts standing,
   // else the start of its standing (the segment's end when none was found).
-  std::size_t analysedFrom() const {
+  std::size_t trackedFrom() const {
     return !standing.found ? endFrame : startsStanding ? beginFrame : standing.beginFrame;
   }
+  // The first frame whose walking is analysed: as trackedFrom(), but after the standing when
+  // walking came first (the walking mask reaches into the standing's first half second).
+  std::size_t walkingFrom() const { return !standing.found || startsStanding ? trackedFrom() : standing.endFrame; }
 };
 
 // The counter restarts of `rec` as frame positions: true before each first frame after one.

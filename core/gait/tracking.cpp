@@ -267,7 +267,7 @@ WalkingFound findWalking(const Oriented& o, const std::vector<Frame>& frames, do
   out.allBouts = walkingBouts(out.walking, o.timeS, breaks, boutParams);
   // Walking before its segment's calibration is not analysed: the later stages do not see it.
   for (const CalibrationSegment& seg : segments) {
-    for (std::size_t k = seg.beginFrame; k < std::min(seg.analysedFrom(), seg.endFrame); ++k) out.walking[k] = false;
+    for (std::size_t k = seg.beginFrame; k < std::min(seg.walkingFrom(), seg.endFrame); ++k) out.walking[k] = false;
   }
   for (const Bout& b : out.allBouts) {
     const bool analysed =

@@ -112,6 +112,37 @@ private slots:
     QVERIFY(shared.count("age_years") == 0 && shared.count("walking_aid") == 0);
   }
 
+  // Issue 15 item 2: the kit restarted mid-recording (its counter went back to 0; the decoder
+  // keeps the indices increasing). The recording read back names the first sample after the
+  // restart, and only that one, so that the analysis splits and calibrates again there.
+  void kitSession_counterRestart_isKeptAtItsSample() {
+    const std::string p = path("restart.gts");
+    {
+      auto rec = Recorder::create(p, kitInfo());
+      for (std::int64_t i = 0; i < 300; ++i) {
+        kit::SampleFrame f = frameOf(i);
+        if (i >= 200) f.counter = static_cast<std::uint32_t>(i - 200); // restarted at 0
+        rec->appendKit(i, f);
+      }
+      rec->close();
+    }
+    const Recording r = loadSessionRecording(p);
+    QCOMPARE(r.counterRestartIndices.size(), std::size_t{1});
+    QCOMPARE(r.counterRestartIndices[0], std::int64_t{200});
+    // A counter that only wraps (2^32 - 1 to 0) did not restart.
+    const std::string q = path("wrap.gts");
+    {
+      auto rec = Recorder::create(q, kitInfo());
+      for (std::int64_t i = 0; i < 20; ++i) {
+        kit::SampleFrame f = frameOf(i);
+        f.counter = static_cast<std::uint32_t>(0xFFFFFFF6u + static_cast<std::uint32_t>(i));
+        rec->appendKit(i, f);
+      }
+      rec->close();
+    }
+    QVERIFY(loadSessionRecording(q).counterRestartIndices.empty());
+  }
+
   // Issue 15: a trial starts at 0 s, whatever the kit's counter read when it began.
   void kitSession_timeStartsAtTheTrial() {
     const std::string p = path("midstream.gts");

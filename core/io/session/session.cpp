@@ -376,7 +376,9 @@ void addSessionContext(Recording& r, const SessionContents& c) {
   std::int64_t lost = 0;
   for (const LinkEvent& e : c.events) {
     if (e.kind == "gap") lost += e.count;
+    if (e.kind == "counter_restart_at") r.counterRestartIndices.push_back(e.atIndex);
   }
+  std::sort(r.counterRestartIndices.begin(), r.counterRestartIndices.end());
   if (lost > 0) {
     // The duration to one sample period, the precision it has: 5 samples at 100 Hz are "0.05 s".
     const int decimals =
@@ -649,6 +651,19 @@ void Recorder::appendKit(std::int64_t idx, const kit::SampleFrame& frame) {
     writeTrialStart();
   }
   noteIndex(0, idx);
+  // The decoder keeps indices increasing over a restart of the kit's counter; the recorder,
+  // which sees every sample's counter, logs at which sample the time base was lost, so that
+  // the analysis splits bouts and calibrates again there (docs/session-files.md).
+  if (lastKitCounter_ && static_cast<std::int32_t>(frame.counter - *lastKitCounter_) <= 0) {
+    log(LinkEvent{"counter_restart_at",
+                  0,
+                  idx,
+                  1,
+                  "the kit's sample counter went back from " + std::to_string(*lastKitCounter_) + " to " +
+                      std::to_string(frame.counter) + " at sample " + std::to_string(idx) + " (the kit restarted)",
+                  {}});
+  }
+  lastKitCounter_ = frame.counter;
   std::uint8_t data[kKitDataBytes];
   std::size_t p = 0;
   for (const kit::RawImu& imu : frame.raw) {

@@ -64,7 +64,8 @@ struct SessionInfo {
 
 struct LinkEvent {
   std::string kind; // gap, crc_error, truncated, garbage, sequence_gap, disconnect, reconnect,
-                    // status, sensor_fault, counter_restart, interrupted, error
+                    // status, sensor_fault, counter_restart, interrupted, error,
+                    // counter_restart_at (the recorder's: at_index is the first sample after it)
   int stream = 0;
   std::int64_t atIndex = -1; // sample index it refers to (a gap's first missing sample)
   std::int64_t count = 0;    // samples or frames or bytes, by kind
@@ -129,7 +130,8 @@ private:
   bool wal_ = true;
   std::chrono::milliseconds commitInterval_{100};
   double rateHz_ = 100.0;
-  std::optional<std::int64_t> firstKitIndex_; // the trial's first kit sample: its time is 0
+  std::optional<std::int64_t> firstKitIndex_;   // the trial's first kit sample: its time is 0
+  std::optional<std::uint32_t> lastKitCounter_; // the device's own counter, to see it restart
   void writeTrialStart();
   std::chrono::steady_clock::time_point lastCommit_;
   std::int64_t pendingSamples_ = 0;
