@@ -41,6 +41,9 @@ gt::AnalysisResult fullResult() {
   r.t0S = 1700000000.123456;
   r.standing = {0.5, awkward(1)};
   r.walkingBouts = {{6.0, 30.25}, {40.0 / 3.0, gt::kNaN}};
+  r.bouts = {gt::BoutDetail{gt::BoutEnd::Gap, true, gt::Calibration{true, {0.5, awkward(2)}, 5.07}, awkward(5)},
+             gt::BoutDetail{gt::BoutEnd::CounterRestart, false, gt::Calibration{}, gt::kNaN}};
+  r.distanceNotMeasured = {{30.25, 40.0 / 3.0 + 20.0}};
   r.limbs.thighM = 0.4321987654321;
   r.limbs.shankM = awkward(8);
   r.limbs.thighSdM = gt::kNaN;
@@ -156,6 +159,19 @@ private slots:
       CHECK_SAME(b.walkingBouts[i].startS, a.walkingBouts[i].startS);
       CHECK_SAME(b.walkingBouts[i].endS, a.walkingBouts[i].endS);
     }
+    QCOMPARE(b.bouts.size(), a.bouts.size());
+    for (std::size_t i = 0; i < a.bouts.size(); ++i) {
+      QVERIFY(b.bouts[i].endsAt == a.bouts[i].endsAt);
+      QCOMPARE(b.bouts[i].analysed, a.bouts[i].analysed);
+      CHECK_SAME(b.bouts[i].distanceM, a.bouts[i].distanceM);
+      QCOMPARE(b.bouts[i].calibration.found, a.bouts[i].calibration.found);
+      CHECK_SAME(b.bouts[i].calibration.standing.startS, a.bouts[i].calibration.standing.startS);
+      CHECK_SAME(b.bouts[i].calibration.standing.endS, a.bouts[i].calibration.standing.endS);
+      CHECK_SAME(b.bouts[i].calibration.durationS, a.bouts[i].calibration.durationS);
+    }
+    QCOMPARE(b.distanceNotMeasured.size(), a.distanceNotMeasured.size());
+    CHECK_SAME(b.distanceNotMeasured[0].startS, a.distanceNotMeasured[0].startS);
+    CHECK_SAME(b.distanceNotMeasured[0].endS, a.distanceNotMeasured[0].endS);
     CHECK_SAME(b.limbs.thighM, a.limbs.thighM);
     CHECK_SAME(b.limbs.shankM, a.limbs.shankM);
     CHECK_SAME(b.limbs.thighSdM, a.limbs.thighSdM);
@@ -348,6 +364,23 @@ private slots:
     const gt::io::ParseError e = parseError(bad);
     QVERIFY2(e.message.find("'confidence' must be from 0 to 1") != std::string::npos, e.what());
     QCOMPARE(e.line, where(bad, "1.5").first);
+  }
+  // Bouts' calibration and end (issues 14, 15): a file written before them holds bare intervals
+  // and no distance_not_measured, and reads with the intervals alone; a wrong end is refused.
+  void boutDetails_areOptional_andChecked() {
+    gt::AnalysisResult r = fullResult();
+    r.bouts.clear();
+    std::string old = written(r);
+    const std::string none = "\"distance_not_measured\": [";
+    const std::size_t at = old.find(none), end = old.find(']', at);
+    old.erase(at, end + 2 - at); // the key, its array and the comma after it
+    const gt::AnalysisResult b = gt::io::parseAnalysisJson(old, "old.json", nullptr);
+    QCOMPARE(b.walkingBouts.size(), r.walkingBouts.size());
+    QVERIFY(b.bouts.empty());
+    QVERIFY(b.distanceNotMeasured.empty());
+    std::string bad = written(fullResult());
+    bad.replace(bad.find("\"ends_at\": \"gap\""), 16, "\"ends_at\": \"gas\"");
+    QVERIFY(parseError(bad).message.find("'ends_at' must be") != std::string::npos);
   }
   void newerSchema_isRefused() {
     std::string text = written(fullResult());
