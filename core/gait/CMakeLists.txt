@@ -13,6 +13,7 @@ add_library(gt_gait STATIC
   walked_distance.cpp
   strides.cpp
   legs.cpp
+  leg_stages.cpp
   lengths.cpp
   footprints.cpp
   skeleton.cpp

@@ -2,6 +2,7 @@
 #include "core/gait/pipeline.h"
 #include "core/gait/alignment.h"
 #include "core/gait/footprints.h"
+#include "core/gait/leg_stages.h"
 #include "core/gait/legs.h"
 #include "core/gait/lengths.h"
 #include "core/gait/math.h"
@@ -9,7 +10,6 @@
 #include "core/gait/skeleton.h"
 #include "core/gait/strides.h"
 #include "core/gait/tracking.h"
-#include "core/gait/walked_distance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +30,6 @@ std::string fmt(double v, int precision = 1) {
 void report(ProgressSink* sink, double fraction, std::string_view stage) {
   if (sink && !sink->progress(fraction, stage)) throw AnalysisCancelled{};
 }
-
-Eigen::Vector3d vec(const Eigen::Vector3f& v) { return v.cast<double>(); }
 
 // The per-frame inputs of stages 5-10 over the first `m` frames, copied only for a prefix.
 class FrameSeries {
@@ -70,61 +68,6 @@ SkeletonInput skeletonInputOf(const Tracked& tr, const FrameSeries& f, double ra
   return sk;
 }
 
-// Stage 6 (Sec. 5.2.3): each leg's toe offs and foot strikes by the methods EventParams chooses,
-// over the frames `tr` holds. `angles` is read only for the thigh-pitch toe off.
-PerSide<SideEventPositions> detectEvents(const Tracked& tr, const std::vector<Eigen::Vector3d>& rightAt,
-                                         const std::vector<Frame>& rawFrames, const std::vector<bool>& walking,
-                                         const SegmentAngles& angles, double cycleS, double rate,
-                                         const PipelineParams& params) {
-  const std::size_t m = walking.size();
-  PerSide<SideEventPositions> ev;
-  for (Side side : kBothSides) {
-    const Segment shank = shankOf(side);
-    const Segment thigh = thighOf(side);
-    std::vector<double> lateral(m), vertical(m), accNorm(m);
-    for (std::size_t k = 0; k < m; ++k) {
-      lateral[k] = tr.gyrGlobal[shank][k].cast<double>().dot(rightAt[k]);
-      vertical[k] = tr.accLinGlobal[shank][k].z();
-      accNorm[k] = vec(rawFrames[k].imuOf(shank).accSensorMs2).norm();
-    }
-    if (params.cleaning.lowPassCutoffHz > 0.0) {
-      filtFilt(lateral, params.cleaning.lowPassCutoffHz, rate);
-      filtFilt(vertical, params.cleaning.lowPassCutoffHz, rate);
-    }
-    const SideEventPositions gyroEvents =
-        detectShankGyroEvents(lateral, accNorm, walking, cycleS, rate, params.events, 0, m);
-    SideEventPositions& out = ev[side];
-    if (params.events.toeOff == ToeOffMethod::ShankGyro) {
-      out.toeOff = gyroEvents.toeOff;
-      out.toeOffConfidence = gyroEvents.toeOffConfidence;
-    } else {
-      std::vector<double> pitch(angles.sagittalRad[thigh].begin(), angles.sagittalRad[thigh].end());
-      if (params.cleaning.lowPassCutoffHz > 0.0) filtFilt(pitch, params.cleaning.lowPassCutoffHz, rate);
-      out.toeOff = detectThighPitchToeOffs(pitch, walking, cycleS, rate, params.events);
-    }
-    if (params.events.footStrike == FootStrikeMethod::ShankGyro) {
-      out.footStrike = gyroEvents.footStrike;
-      out.footStrikeConfidence = gyroEvents.footStrikeConfidence;
-    } else {
-      out.footStrike = detectShankHeightFootStrikes(vertical, out.toeOff, rate, params.events.subSampleTiming);
-    }
-    out.swingPeak = gyroEvents.swingPeak;
-  }
-  return ev;
-}
-
-// Stages 7-8a for both legs: stances from the events, lever arms and integrations.
-PerSide<LegTrack> trackLegs(const SkeletonInput& sk, const PerSide<SideEventPositions>& ev, std::size_t standEnd,
-                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp) {
-  const std::size_t n = sk.timeS->size();
-  PerSide<LegTrack> legs;
-  for (Side side : kBothSides) {
-    legs[side] = trackLeg(stancesFromEvents(side, ev[side], standEnd, n, sk.rateHz, sp), sk.motion[shankOf(side)],
-                          standEnd, knownLeverArms[side], sk.rateHz, sp);
-  }
-  return legs;
-}
-
 // What the whole recording's stages 5-10 share.
 struct Context {
   const Recording& rec;
@@ -156,7 +99,7 @@ ShankRefinement refineByShankStrides(const Context& c, const Tracked& tr, PerSeg
                                    ? computeSegmentAngles(sk, params.spatial, c.twist, c.alignWindow)
                                    : SegmentAngles{};
   const PerSide<SideEventPositions> ev =
-      detectEvents(tr, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, c.rec.rateHz, params);
+      detectLegEvents(sk, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, params);
   const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, {}, params.spatial);
   const std::vector<StrideRef> refs = pairStrides(stancesOf(legs), c.rec.rateHz, params.events);
   const std::vector<StrideDirection> directions = shankStrideDirections(legs, refs, turns, f.timeS());
@@ -181,22 +124,6 @@ ShankRefinement refineByShankStrides(const Context& c, const Tracked& tr, PerSeg
   return out;
 }
 
-// The mean of the two feet's own integrated paths, stance to stance (issue 10: the footprint
-// chain through the skeleton broke on real walks).
-double feetPathM(const PerSide<LegTrack>& legs, double rate) {
-  std::array<FootPath, 2> feet;
-  for (Side side : kBothSides) {
-    FootPath& foot = at(feet, side);
-    for (const StanceToStance& integ : legs[side].integrations) {
-      const Eigen::Vector3d stepM = integ.endFlatM - integ.startFlatM;
-      foot.stepsM.push_back(integ.valid ? Eigen::Vector3d(stepM.x(), stepM.y(), 0.0).norm() : kNaN);
-      foot.beginS.push_back(static_cast<double>(integ.begin) / rate);
-      foot.endS.push_back(static_cast<double>(integ.end) / rate);
-    }
-  }
-  return walkedDistanceM(feet);
-}
-
 // Stages 5-10 over the whole recording, into `result`: turns, angles, events, strides, limb
 // lengths, footprints, stride parameters, the skeleton over time and the summaries.
 void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional<Eigen::Vector3d>>& leverArms,
@@ -209,7 +136,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   const SkeletonInput sk = skeletonInputOf(tr, f, rate);
   const SegmentAngles angles = computeSegmentAngles(sk, sp, c.twist, c.alignWindow);
   const PerSide<SideEventPositions> ev =
-      detectEvents(tr, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, rate, params);
+      detectLegEvents(sk, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, params);
   result.events = eventsInTimeOrder(ev, f.timeS());
   const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, leverArms, sp);
   const HipWidth hip = chooseHipWidth(params.subject, sp);

@@ -41,7 +41,6 @@ Eigen::Vector3d kneeAxisFor(double facingRad) {
 
 SegmentAngles computeSegmentAngles(const SkeletonInput& in, const SpatialParams& params,
                                    const PerSegment<std::vector<double>>& twistRad, FrameRange window) {
-  SegmentAngles out;
   const std::size_t n = in.timeS->size();
   PerSide<Eigen::Vector3d> kneeAxis;
   for (Side side : kBothSides) {
@@ -50,6 +49,13 @@ SegmentAngles computeSegmentAngles(const SkeletonInput& in, const SpatialParams&
     for (std::size_t k = window.begin; k < std::min(window.end, n); ++k) windowTwist.push_back(thighTwist[k]);
     kneeAxis[side] = kneeAxisFor(windowTwist.empty() ? 0.0 : circularMeanRad(windowTwist, {}));
   }
+  return computeSegmentAngles(in, params, kneeAxis);
+}
+
+SegmentAngles computeSegmentAngles(const SkeletonInput& in, const SpatialParams& params,
+                                   const PerSide<Eigen::Vector3d>& kneeAxis) {
+  SegmentAngles out;
+  const std::size_t n = in.timeS->size();
   for (Segment s : kAllSegments) {
     out.longAxis[s].resize(n);
     out.sagittalRad[s].resize(n);

@@ -52,6 +52,9 @@ Eigen::Vector3d kneeAxisFor(double facingRad);
 // All frames. `twistRad` and `window` give the thighs' headings while walking straight.
 SegmentAngles computeSegmentAngles(const SkeletonInput& in, const SpatialParams& params,
                                    const PerSegment<std::vector<double>>& twistRad, FrameRange window);
+// The same with each knee's flexion axis given (the live path has it from its alignment).
+SegmentAngles computeSegmentAngles(const SkeletonInput& in, const SpatialParams& params,
+                                   const PerSide<Eigen::Vector3d>& kneeAxis);
 
 // Hip-to-ankle vector of one leg at frame k (Eq. 8-10): l_t u_thigh + l_s u_shank.
 Eigen::Vector3d legVectorM(const SegmentAngles& a, Side side, std::size_t k, double thighM, double shankM);

@@ -3,6 +3,7 @@
 #include "core/gait/math.h"
 #include "core/gait/orientation.h"
 #include "core/gait/pipeline.h"
+#include "core/gait/thigh_heading.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,35 +77,6 @@ Tracked track(const Oriented& o, const std::vector<Frame>& frames, const PerSegm
   return t;
 }
 
-namespace {
-
-// Sets each thigh's heading so that its knee is a hinge with its (already aligned) shank.
-void refineThighsByHinge(const Oriented& o, const std::vector<bool>& walking, double rate, PerSegment<double>& angle) {
-  // A minute of walking, every 40 ms, is plenty for a one-parameter fit and bounds its cost.
-  std::vector<std::size_t> frames;
-  const auto step = static_cast<std::size_t>(std::max(1.0, std::round(rate / 25.0)));
-  for (std::size_t k = 0; k < o.n && frames.size() < 1500; k += step) {
-    if (walking[k]) frames.push_back(k);
-  }
-  for (Side side : kBothSides) {
-    const Segment thigh = thighOf(side);
-    const Segment shank = shankOf(side);
-    std::vector<Eigen::Quaterniond> rt(o.n, Eigen::Quaterniond::Identity()), rs(o.n, Eigen::Quaterniond::Identity());
-    const Eigen::Quaterniond gt0 = quatAboutZ(-angle[thigh]), gs0 = quatAboutZ(-angle[shank]);
-    const Eigen::Quaterniond tInv = (gt0 * refAt(o, thigh, o.standEnd)).conjugate();
-    const Eigen::Quaterniond sInv = (gs0 * refAt(o, shank, o.standEnd)).conjugate();
-    for (std::size_t k : frames) {
-      rt[k] = gt0 * refAt(o, thigh, k) * tInv;
-      rs[k] = gs0 * refAt(o, shank, k) * sInv;
-    }
-    // hingeHeadingCorrection's delta is taken off the heading: R_z(-delta) R_z(-theta).
-    const double hd = hingeHeadingCorrection(rt, rs, frames);
-    angle[thigh] += hd;
-  }
-}
-
-} // namespace
-
 // Eq. 6-7 per sensor over the window, then the thighs refined against their shanks by the knee's
 // hinge.
 PerSegment<double> alignSensors(const Oriented& o, const std::vector<Frame>& frames, FrameRange window,
@@ -120,23 +92,13 @@ PerSegment<double> alignSensors(const Oriented& o, const std::vector<Frame>& fra
     angle[s] = h.valid ? h.lateralAngleRad : 0.0;
   }
   if (params.hingeRefinesThighs) {
-    // A slow thigh's swing can be too weak for the rate's skew to tell forward from backward.
-    // Its inclination can: in walking the thigh leans forward of its standing pose on average
-    // (hip flexion reaches about 25-30 deg, extension about 10-15, Winter), so a thigh that
-    // seems to lean backward on average is reversed.
     for (Side side : kBothSides) {
       const Segment t = thighOf(side);
-      const Eigen::Quaterniond toGlobal = quatAboutZ(-angle[t]);
-      const Eigen::Quaterniond standInv = refAt(o, t, o.standEnd).conjugate();
-      double sumPitch = 0.0;
-      for (std::size_t k = window.begin; k < window.end; ++k) {
-        const Eigen::Vector3d u = toGlobal * (refAt(o, t, k) * standInv * Eigen::Vector3d(0, 0, -1));
-        sumPitch += std::atan2(u.y(), -u.z());
-      }
-      const double meanPitchRad = sumPitch / static_cast<double>(std::max<std::size_t>(1, window.end - window.begin));
-      if (meanPitchRad < -params.thighLeanMarginDeg / kDegPerRad) angle[t] = wrapAngleRad(angle[t] + kPi);
+      angle[t] = thighAngleByLean([&](std::size_t k) { return refAt(o, t, k); }, refAt(o, t, o.standEnd).conjugate(),
+                                  angle[t], window.begin, window.end, params);
     }
-    refineThighsByHinge(o, walking, rate, angle);
+    refineThighsByHinge([&](Segment s, std::size_t k) { return refAt(o, s, k); },
+                        [&](Segment s) { return refAt(o, s, o.standEnd); }, o.n, walking, rate, angle);
   }
   return angle;
 }

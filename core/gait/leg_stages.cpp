@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/gait/leg_stages.h"
+#include "core/gait/math.h"
+#include "core/gait/walked_distance.h"
+
+namespace gt {
+
+PerSide<SideEventPositions> detectLegEvents(const SkeletonInput& sk, const std::vector<Eigen::Vector3d>& rightAt,
+                                            const std::vector<Frame>& rawFrames, const std::vector<bool>& walking,
+                                            const SegmentAngles& angles, double cycleS, const PipelineParams& params) {
+  const std::size_t m = walking.size();
+  const double rate = sk.rateHz;
+  PerSide<SideEventPositions> ev;
+  for (Side side : kBothSides) {
+    const Segment shank = shankOf(side);
+    const Segment thigh = thighOf(side);
+    const SegmentMotion& motion = sk.motion[shank];
+    std::vector<double> lateral(m), vertical(m), accNorm(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      lateral[k] = (*motion.gyrGlobalRadS)[k].cast<double>().dot(rightAt[k]);
+      vertical[k] = (*motion.accLinGlobalMs2)[k].z();
+      accNorm[k] = rawFrames[k].imuOf(shank).accSensorMs2.cast<double>().norm();
+    }
+    if (params.cleaning.lowPassCutoffHz > 0.0) {
+      filtFilt(lateral, params.cleaning.lowPassCutoffHz, rate);
+      filtFilt(vertical, params.cleaning.lowPassCutoffHz, rate);
+    }
+    const SideEventPositions gyroEvents =
+        detectShankGyroEvents(lateral, accNorm, walking, cycleS, rate, params.events, 0, m);
+    SideEventPositions& out = ev[side];
+    if (params.events.toeOff == ToeOffMethod::ShankGyro) {
+      out.toeOff = gyroEvents.toeOff;
+      out.toeOffConfidence = gyroEvents.toeOffConfidence;
+    } else {
+      std::vector<double> pitch(angles.sagittalRad[thigh].begin(), angles.sagittalRad[thigh].end());
+      if (params.cleaning.lowPassCutoffHz > 0.0) filtFilt(pitch, params.cleaning.lowPassCutoffHz, rate);
+      out.toeOff = detectThighPitchToeOffs(pitch, walking, cycleS, rate, params.events);
+    }
+    if (params.events.footStrike == FootStrikeMethod::ShankGyro) {
+      out.footStrike = gyroEvents.footStrike;
+      out.footStrikeConfidence = gyroEvents.footStrikeConfidence;
+    } else {
+      out.footStrike = detectShankHeightFootStrikes(vertical, out.toeOff, rate, params.events.subSampleTiming);
+    }
+    out.swingPeak = gyroEvents.swingPeak;
+  }
+  return ev;
+}
+
+PerSide<LegTrack> trackLegs(const SkeletonInput& sk, const PerSide<SideEventPositions>& ev, std::size_t standEnd,
+                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp) {
+  const std::size_t n = sk.timeS->size();
+  PerSide<LegTrack> legs;
+  for (Side side : kBothSides) {
+    legs[side] = trackLeg(stancesFromEvents(side, ev[side], standEnd, n, sk.rateHz, sp), sk.motion[shankOf(side)],
+                          standEnd, knownLeverArms[side], sk.rateHz, sp);
+  }
+  return legs;
+}
+
+double feetPathM(const PerSide<LegTrack>& legs, double rate) {
+  std::array<FootPath, 2> feet;
+  for (Side side : kBothSides) {
+    FootPath& foot = at(feet, side);
+    for (const StanceToStance& integ : legs[side].integrations) {
+      const Eigen::Vector3d stepM = integ.endFlatM - integ.startFlatM;
+      foot.stepsM.push_back(integ.valid ? Eigen::Vector3d(stepM.x(), stepM.y(), 0.0).norm() : kNaN);
+      foot.beginS.push_back(static_cast<double>(integ.begin) / rate);
+      foot.endS.push_back(static_cast<double>(integ.end) / rate);
+    }
+  }
+  return walkedDistanceM(feet);
+}
+
+} // namespace gt
