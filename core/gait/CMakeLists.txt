@@ -18,6 +18,7 @@ add_library(gt_gait STATIC
   footprints.cpp
   skeleton.cpp
   parameters.cpp
+  live_window.cpp
   streaming.cpp
   params.cpp
   tracking.cpp

@@ -51,6 +51,8 @@ public:
   std::optional<StandingCalibration> push(const Frame& frame, std::size_t position);
   std::optional<StandingCalibration> finish();
   bool inStill() const { return inRun_; }
+  // How long the current still run has lasted (0 when not in one), capped at a minute.
+  double stillS() const { return inRun_ ? static_cast<double>(run_.size()) / rateHz_ : 0.0; }
   // Nothing still came near the start: this detector will report nothing more.
   bool gaveUp() const { return done_ && !inRun_ && run_.empty(); }
 

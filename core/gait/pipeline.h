@@ -3,6 +3,7 @@
 // the same stages.
 #pragma once
 
+#include "core/gait/parameters.h"
 #include "core/gait/params.h"
 #include "core/gait/result.h"
 #include "core/gait/types.h"
@@ -35,7 +36,12 @@ struct AnalysisError {
 AnalysisResult analyze(const Recording& recording, const PipelineParams& params = {}, ProgressSink* progress = nullptr);
 
 // Live: push frames as they arrive (device time), get poses at once and events, strides and
-// lengths as soon as they are known (events lag by about one step).
+// lengths as soon as they are known: events once half a cycle old, each stride with its
+// provisional parameters once its closing stance is complete (about 1.2 s after its closing
+// foot strike at 1.1 s cycles). Stages 6-10 are analyze()'s own functions over a trailing
+// window (core/gait/live_window.h); the offline pass refines them (the whole recording's limb
+// lengths, the two-pass alignment, zero-phase filtering). Params that the live path cannot
+// honour are refused by the constructor (AnalysisError), as is a rate outside 50-1000 Hz.
 class StreamingAnalyzer {
 public:
   enum class State { WaitingForStanding, Calibrating, WaitingForWalk, Tracking };
@@ -44,9 +50,13 @@ public:
     std::vector<Pose> poses;
     std::vector<GaitEvent> events;
     std::vector<Stride> strides;
-    std::optional<LimbLengths> limbs; // set when the estimate changed
+    std::optional<LimbLengths> limbs;   // set when the estimate changed
+    std::optional<GaitSummary> summary; // over every stride so far, set when strides came
     std::vector<std::string> warnings;
     State state = State::WaitingForStanding;
+    // While calibrating, how long the patient has stood still so far; once calibrated, how
+    // long the calibration's standing lasted (s).
+    double standingS = 0.0;
   };
 
   StreamingAnalyzer(double rateHz, const PipelineParams& params = {});
@@ -55,7 +65,7 @@ public:
   StreamingAnalyzer& operator=(StreamingAnalyzer&&) noexcept;
 
   Update push(const Frame& frame);
-  Update finish(); // flush what waits for look-ahead at the end of the stream
+  Update finish(); // every event and stride still waiting for look-ahead: the stream has ended
   State state() const;
 
 private:

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/gait/live_window.h"
+#include "core/gait/alignment.h"
+#include "core/gait/footprints.h"
+#include "core/gait/leg_stages.h"
+#include "core/gait/math.h"
+#include "core/gait/skeleton.h"
+#include "core/gait/strides.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gt {
+
+namespace {
+// The window the stages run over: long enough that the footprint chain, which starts again at
+// the window's first stance, has settled over several steps before the newest stride (each
+// footprint halves the error of the one before, Sec. 5.3.1's fusion), short enough to bound the
+// cost per update. Trimmed in chunks so that the arrays are not shifted on every frame.
+constexpr double kWindowS = 12.0;
+constexpr double kTrimSlackS = 2.0;
+// The limb-length fit over the latest rows only: a few hundred strides settle it (the
+// convergence series, docs/accuracy.md) and the cost stays bounded.
+constexpr std::size_t kMaxLengthRows = 400;
+// A pause this long between strides starts a new walking bout (for the speed's walking time).
+constexpr double kBoutPauseS = 2.0;
+
+template <class V> void dropFront(V& v, std::size_t count) {
+  v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(count));
+}
+} // namespace
+
+// The window as the stages read it: pointers into LiveWindow's arrays and what is derived per
+// update (the walking flags and each frame's right).
+struct LiveWindow::Signals {
+  SkeletonInput sk;
+  std::vector<bool> walking;
+  std::vector<Eigen::Vector3d> rightAt;
+  std::size_t standEnd = 0;
+  bool standingInWindow = false;
+  SegmentAngles angles;
+};
+
+struct LiveWindow::Staged {
+  PerSide<LegTrack> legs;
+  std::vector<StrideRef> refs;
+  std::vector<bool> take; // per ref: new and complete, given now
+  std::vector<Stride> strides;
+};
+
+LiveWindow::LiveWindow(const PipelineParams& params, const Setup& setup) : p_(params), setup_(setup) {}
+
+void LiveWindow::push(const LiveFrame& f) {
+  raw_.push_back(f.raw);
+  timeS_.push_back(f.timeS);
+  headingRad_.push_back(f.walkingHeadingRad);
+  gapBefore_.push_back(f.gapBefore);
+  for (Segment s : kAllSegments) {
+    fromStanding_[s].push_back(f.fromStanding[s].cast<float>());
+    gyrGlobal_[s].push_back(f.gyrGlobalRadS[s].cast<float>());
+    accLinGlobal_[s].push_back(f.accLinGlobalMs2[s].cast<float>());
+  }
+  trim();
+}
+
+void LiveWindow::trim() {
+  const double rate = setup_.rateHz;
+  if (static_cast<double>(timeS_.size()) < (kWindowS + kTrimSlackS) * rate) return;
+  const std::size_t drop = timeS_.size() - static_cast<std::size_t>(kWindowS * rate);
+  dropFront(raw_, drop);
+  dropFront(timeS_, drop);
+  dropFront(headingRad_, drop);
+  dropFront(gapBefore_, drop);
+  for (Segment s : kAllSegments) {
+    dropFront(fromStanding_[s], drop);
+    dropFront(gyrGlobal_[s], drop);
+    dropFront(accLinGlobal_[s], drop);
+  }
+  windowStart_ += drop;
+}
+
+LiveWindow::Output LiveWindow::update(bool flush) {
+  Output out;
+  const double rate = setup_.rateHz;
+  const std::size_t n = timeS_.size();
+  if (n < static_cast<std::size_t>(3.0 * rate)) return out;
+  Signals sig;
+  sig.sk.rateHz = rate;
+  sig.sk.timeS = &timeS_;
+  sig.sk.walkingHeadingRad = &headingRad_;
+  for (Segment s : kAllSegments)
+    sig.sk.motion[s] =
+        SegmentMotion{&fromStanding_[s], setup_.standingSensorToGlobal[s], &gyrGlobal_[s], &accLinGlobal_[s]};
+  // Walking as offline (detectWalking over the shanks' rate magnitudes, which need no frame).
+  std::vector<double> leftRate(n), rightRate(n), leftLateral(n);
+  sig.rightAt.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    sig.rightAt[k] = rightOf(headingRad_[k]);
+    leftRate[k] = gyrGlobal_[Segment::LeftShank][k].cast<double>().norm();
+    rightRate[k] = gyrGlobal_[Segment::RightShank][k].cast<double>().norm();
+    leftLateral[k] = gyrGlobal_[Segment::LeftShank][k].cast<double>().dot(sig.rightAt[k]);
+  }
+  sig.walking = detectWalking(leftRate, rightRate, rate, p_.events);
+  // The cycle from the autocorrelation, as offline, of the left shank's rate (the thighs'
+  // pitch repeats with the same period).
+  const double c = estimateCycleS(leftLateral, sig.walking, rate, p_.events);
+  if (std::isfinite(c)) cycleS_ = c;
+  sig.standingInWindow = setup_.standingFrames > 0 && windowStart_ == 0;
+  sig.standEnd = sig.standingInWindow ? setup_.standingFrames - 1 : 0;
+  // The angles cost a pass over the window: made before the events only when the thigh's pitch
+  // times the toe offs, else only when the stages run.
+  const bool thighPitch = p_.events.toeOff == ToeOffMethod::ThighPitchValley;
+  if (thighPitch) sig.angles = computeSegmentAngles(sig.sk, p_.spatial, setup_.kneeAxis);
+  const PerSide<SideEventPositions> ev =
+      detectLegEvents(sig.sk, sig.rightAt, raw_, sig.walking, sig.angles, cycleS_, p_);
+  emitEvents(ev, n, flush, out);
+  // The stages run again only when a new swing has been seen: only then can a stance complete.
+  double newestPeak = -1.0;
+  for (Side side : kBothSides)
+    if (!ev[side].swingPeak.empty())
+      newestPeak = std::max(newestPeak, ev[side].swingPeak.back() + static_cast<double>(windowStart_));
+  if (flush || newestPeak > lastStagedPeak_ + 0.5) {
+    lastStagedPeak_ = newestPeak;
+    if (!thighPitch) sig.angles = computeSegmentAngles(sig.sk, p_.spatial, setup_.kneeAxis);
+    runStages(sig, ev, flush, out);
+  }
+  return out;
+}
+
+void LiveWindow::emitEvents(const PerSide<SideEventPositions>& ev, std::size_t n, bool flush, Output& out) {
+  const double rate = setup_.rateHz;
+  // Events need look-ahead: only those older than half a cycle are final (at the end of the
+  // stream, all are).
+  const double horizon = flush ? static_cast<double>(n) : static_cast<double>(n) - 0.5 * cycleS_ * rate;
+  const double offset = static_cast<double>(windowStart_);
+  const double minGap = 0.4 * cycleS_ * rate;
+  for (Side side : kBothSides) {
+    auto emit = [&](const std::vector<double>& found, const std::vector<double>& confidence,
+                    std::vector<double>& emitted, EventType type) {
+      for (std::size_t i = 0; i < found.size(); ++i) {
+        if (found[i] > horizon) continue;
+        const double absPos = found[i] + offset;
+        if (!emitted.empty() && absPos < emitted.back() + minGap) continue;
+        emitted.push_back(absPos);
+        const double conf = i < confidence.size() ? confidence[i] : kNaN;
+        out.events.push_back(GaitEvent{side, type, timeAtPosition(timeS_, found[i]), conf});
+      }
+    };
+    emit(ev[side].toeOff, ev[side].toeOffConfidence, toeOffs_[side], EventType::ToeOff);
+    emit(ev[side].footStrike, ev[side].footStrikeConfidence, footStrikes_[side], EventType::FootStrike);
+  }
+  std::sort(out.events.begin(), out.events.end(),
+            [](const GaitEvent& x, const GaitEvent& y) { return x.timeS < y.timeS; });
+  events_.insert(events_.end(), out.events.begin(), out.events.end());
+}
+
+// The window's rows for the strides given now, after the rows of the strides given before: the
+// fit's residuals are indexed by these rows (the poor-fit flag), and the rows of the strides
+// given before are not in `window` again.
+LengthEquations LiveWindow::combinedEquations(const LengthEquations& window, const std::vector<bool>& take) const {
+  LengthEquations out;
+  out.rows.assign(rows_.begin(), rows_.end());
+  out.rowOf.assign(window.rowOf.size(), std::nullopt);
+  for (std::size_t r = 0; r < window.rowOf.size(); ++r) {
+    if (!take[r] || !window.rowOf[r]) continue;
+    out.rowOf[r] = out.rows.size();
+    out.rows.push_back(window.rows[*window.rowOf[r]]);
+  }
+  return out;
+}
+
+void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, bool flush, Output& out) {
+  const double rate = setup_.rateHz;
+  const SpatialParams& sp = p_.spatial;
+  Staged st;
+  st.legs = trackLegs(sig.sk, ev, sig.standEnd,
+                      sig.standingInWindow ? PerSide<std::optional<Eigen::Vector3d>>{} : leverArms_, sp);
+  if (sig.standingInWindow) {
+    if (sp.zeroVelocity == ZeroVelocityModel::LeverArm)
+      for (Side side : kBothSides) leverArms_[side] = st.legs[side].leverArmSensorM;
+  } else {
+    // The window's first stance stands for the standing period it no longer holds: the
+    // integration from it is no stride, and no footprint is carried through it.
+    for (Side side : kBothSides)
+      if (!st.legs[side].integrations.empty()) st.legs[side].integrations.front().valid = false;
+  }
+  st.refs = pairStrides(stancesOf(st.legs), rate, p_.events);
+  // A stride is given once its closing stance is complete: its toe off found and the swing
+  // after it seen (then neither moves with more look-ahead). At the end of the stream, all.
+  st.take.assign(st.refs.size(), false);
+  for (std::size_t r = 0; r < st.refs.size(); ++r) {
+    const StrideRef& ref = st.refs[r];
+    const LegTrack& leg = st.legs[ref.side];
+    const double startS = timeAtPosition(timeS_, leg.stances[ref.j].footStrikePos);
+    if (startS <= lastStrideStartS_[ref.side] + 1e-9) continue;
+    const Stance& closing = leg.stances[ref.j + 1];
+    const auto& to = ev[ref.side].toeOff;
+    const auto& peaks = ev[ref.side].swingPeak;
+    const bool toeOffFound = std::binary_search(to.begin(), to.end(), closing.toeOffPos);
+    const bool swingSeen = !peaks.empty() && peaks.back() > closing.toeOffPos;
+    st.take[r] = flush || (toeOffFound && swingSeen);
+  }
+  if (std::find(st.take.begin(), st.take.end(), true) == st.take.end()) return;
+  const HipWidth hip = chooseHipWidth(p_.subject, sp);
+  const LengthEquations windowEq = lengthEquations(st.legs, st.refs, sig.angles, headingRad_, hip.widthM);
+  const LengthEquations eq = combinedEquations(windowEq, st.take);
+  const LimbLengthEstimate lengths = estimateLimbLengths(eq.rows, p_.subject, true, sp);
+  const BodyDimensions body{lengths.limbs.thighM, lengths.limbs.shankM, hip.widthM};
+  const PerSide<std::vector<Eigen::Vector3d>> footprints =
+      placeFootprints(st.legs, sig.angles, headingRad_, sig.standEnd, body, sp);
+  const std::vector<Turn> turns = detectTurns(headingRad_, timeS_, rate, p_.alignment);
+  const SensorFaults noFaults; // found offline only: saturation needs the whole recording's range
+  st.strides = strideParameters(
+      StrideInput{st.legs, footprints, st.refs, eq, lengths, sig.angles, timeS_, turns, gapBefore_, noFaults, rate},
+      p_.subject, sp);
+  for (std::size_t r = 0; r < eq.rowOf.size(); ++r)
+    if (eq.rowOf[r]) rows_.push_back(eq.rows[*eq.rowOf[r]]);
+  while (rows_.size() > kMaxLengthRows) rows_.pop_front();
+  const LimbLengths& l = lengths.limbs;
+  if (!limbsSent_ || limbsSent_->source != l.source || std::abs(limbsSent_->thighM - l.thighM) > 1e-4 ||
+      std::abs(limbsSent_->shankM - l.shankM) > 1e-4) {
+    limbsSent_ = l;
+    out.limbs = l;
+  }
+  emitStrides(sig, st, out);
+}
+
+void LiveWindow::emitStrides(const Signals& sig, const Staged& st, Output& out) {
+  const double rate = setup_.rateHz;
+  for (std::size_t r = 0; r < st.refs.size(); ++r) {
+    if (!st.take[r]) continue;
+    const StrideRef& ref = st.refs[r];
+    const LegTrack& leg = st.legs[ref.side];
+    const double startS = timeAtPosition(timeS_, leg.stances[ref.j].footStrikePos);
+    const auto it = std::find_if(st.strides.begin(), st.strides.end(), [&](const Stride& s) {
+      return s.side == ref.side && std::abs(s.startS - startS) < 1e-9;
+    });
+    if (it == st.strides.end()) continue;
+    Stride stride = *it;
+    // The newest stride's closing stance is the window's last: strideParameters takes that for
+    // the end of the walk. While the walk goes on it is not.
+    if (ref.j + 2 >= leg.stances.size() && !sig.walking.empty() && sig.walking.back() && ref.j > 1)
+      stride.quality &= ~kQualityGaitStartStop;
+    lastStrideStartS_[ref.side] = startS;
+    out.strides.push_back(stride);
+    // The foot's own displacements, for the distance as offline (feetPathM): the stride's, and
+    // before the first stride the first step off the standing.
+    FootPath& foot = at(feet_, ref.side);
+    for (std::size_t j = foot.stepsM.empty() && ref.j == 1 && sig.standingInWindow ? 0 : ref.j; j <= ref.j; ++j) {
+      const StanceToStance& integ = leg.integrations[j];
+      const Eigen::Vector3d stepM = integ.endFlatM - integ.startFlatM;
+      foot.stepsM.push_back(integ.valid ? Eigen::Vector3d(stepM.x(), stepM.y(), 0.0).norm() : kNaN);
+      foot.beginS.push_back(static_cast<double>(integ.begin + windowStart_) / rate);
+      foot.endS.push_back(static_cast<double>(integ.end + windowStart_) / rate);
+    }
+    if (bouts_.empty() || stride.startS > bouts_.back().endS + kBoutPauseS)
+      bouts_.push_back(Interval{stride.startS, stride.endS});
+    bouts_.back().endS = std::max(bouts_.back().endS, stride.endS);
+  }
+  if (out.strides.empty()) return;
+  std::sort(out.strides.begin(), out.strides.end(),
+            [](const Stride& a, const Stride& b) { return a.startS < b.startS; });
+  strides_.insert(strides_.end(), out.strides.begin(), out.strides.end());
+  out.summary = summariseGait(strides_, events_, bouts_, walkedDistanceM(feet_));
+}
+
+} // namespace gt

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The live path's stages 6-10 (StreamingAnalyzer): the global signals of a trailing window of
+// frames, and over it the same stage functions as analyze(): walking, events by the detector
+// EventParams chooses, legs, strides, limb lengths, footprints, stride parameters and the
+// summaries. Each stride is given once, as soon as its closing stance is complete (its toe off
+// found and the next swing seen): about one stance and a swing's rise after its closing foot
+// strike. The cost per update is bounded by the window, not by the session's length.
+#pragma once
+
+#include "core/gait/lengths.h"
+#include "core/gait/parameters.h"
+#include "core/gait/params.h"
+#include "core/gait/result.h"
+#include "core/gait/types.h"
+#include "core/gait/walked_distance.h"
+
+#include <Eigen/Geometry>
+
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gt {
+
+// One frame in the global frame, as the live alignment and heading track give it.
+struct LiveFrame {
+  Frame raw;
+  double timeS = 0.0;
+  double walkingHeadingRad = 0.0;
+  bool gapBefore = false;
+  PerSegment<Eigen::Quaterniond> fromStanding{};
+  PerSegment<Eigen::Vector3d> gyrGlobalRadS{}, accLinGlobalMs2{};
+};
+
+class LiveWindow {
+public:
+  struct Setup {
+    double rateHz = 100.0;
+    PerSegment<Eigen::Quaterniond> standingSensorToGlobal{};
+    PerSide<Eigen::Vector3d> kneeAxis{};
+    // Frames of the standing period the first frames pushed are (0: none, joined after it).
+    std::size_t standingFrames = 0;
+  };
+  struct Output {
+    std::vector<GaitEvent> events;
+    std::vector<Stride> strides;
+    std::optional<LimbLengths> limbs;   // set when the estimate changed
+    std::optional<GaitSummary> summary; // over every stride so far, set when strides came
+  };
+
+  LiveWindow(const PipelineParams& params, const Setup& setup);
+
+  void push(const LiveFrame& frame);
+  // Events older than half a cycle, and the strides completed since the last call. `flush`
+  // (the end of the stream) gives every event and stride without waiting for look-ahead.
+  Output update(bool flush);
+  double cycleS() const { return cycleS_; }
+
+private:
+  struct Signals; // the window as the stages read it
+  struct Staged;  // one run of stages 7-10 over the window
+  void trim();
+  void emitEvents(const PerSide<SideEventPositions>& ev, std::size_t n, bool flush, Output& out);
+  void runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, bool flush, Output& out);
+  void emitStrides(const Signals& sig, const Staged& st, Output& out);
+  LengthEquations combinedEquations(const LengthEquations& window, const std::vector<bool>& take) const;
+
+  PipelineParams p_;
+  Setup setup_;
+  double cycleS_ = 1.1;
+  // The window, oldest first; windowStart_ is the absolute frame number of its first element.
+  std::size_t windowStart_ = 0;
+  std::vector<Frame> raw_;
+  std::vector<double> timeS_, headingRad_;
+  std::vector<bool> gapBefore_;
+  PerSegment<std::vector<Eigen::Quaternionf>> fromStanding_;
+  PerSegment<std::vector<Eigen::Vector3f>> gyrGlobal_, accLinGlobal_;
+  // Events given so far, absolute frame positions.
+  PerSide<std::vector<double>> toeOffs_, footStrikes_;
+  double lastStagedPeak_ = -1.0; // absolute position of the newest swing peak staged
+  PerSide<double> lastStrideStartS_ = PerSide<double>::filled(-1e300);
+  PerSide<std::optional<Eigen::Vector3d>> leverArms_; // from the window that held the standing
+  std::deque<LengthEquation> rows_;                   // Eq. 16 rows of the strides given
+  std::optional<LimbLengths> limbsSent_;
+  // Everything given, for the summaries (each a few numbers per stride).
+  std::vector<Stride> strides_;
+  std::vector<GaitEvent> events_;
+  std::array<FootPath, 2> feet_;
+  std::vector<Interval> bouts_;
+};
+
+} // namespace gt

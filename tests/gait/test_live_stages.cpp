@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The live analysis runs analyze()'s own stages 6-10 on each finished stride (issue 12 item 2):
+// each stride's provisional parameters come within 1.5 s of device time after its closing foot
+// strike, the limb lengths converge, finish() flushes everything so that live and offline end
+// on the same stride, the live events are those of the detector EventParams chooses, and a
+// Params variant the live path cannot honour is refused with a message.
+#include "core/gait/math.h"
+#include "core/gait/pipeline.h"
+#include "core/sim/simulate.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace gt;
+
+namespace {
+
+struct LiveRun {
+  std::vector<Stride> strides;
+  std::vector<double> strideLatencyS; // device time of the frame that brought it, less its endS
+  std::vector<GaitEvent> events;
+  std::vector<LimbLengths> limbs;
+  std::optional<GaitSummary> summary;
+  std::vector<std::string> warnings;
+  std::vector<double> standingS;
+  double trackingFromS = kNaN; // device time of the first pose: the sensors are aligned
+  std::size_t flushedStrides = 0;
+  std::size_t flushedEvents = 0;
+};
+
+LiveRun runLive(const Recording& rec, const PipelineParams& params = {}) {
+  LiveRun out;
+  StreamingAnalyzer live(rec.rateHz, params);
+  auto take = [&](const StreamingAnalyzer::Update& u, double deviceTimeS) {
+    if (!u.poses.empty() && !std::isfinite(out.trackingFromS)) out.trackingFromS = deviceTimeS;
+    for (const Stride& s : u.strides) {
+      out.strides.push_back(s);
+      out.strideLatencyS.push_back(deviceTimeS - s.endS);
+    }
+    out.events.insert(out.events.end(), u.events.begin(), u.events.end());
+    if (u.limbs) out.limbs.push_back(*u.limbs);
+    if (u.summary) out.summary = u.summary;
+    out.warnings.insert(out.warnings.end(), u.warnings.begin(), u.warnings.end());
+    out.standingS.push_back(u.standingS);
+  };
+  for (const Frame& f : rec.frames) take(live.push(f), static_cast<double>(f.index) / rec.rateHz);
+  const std::size_t strides = out.strides.size(), events = out.events.size();
+  take(live.finish(), kNaN);
+  out.flushedStrides = out.strides.size() - strides;
+  out.flushedEvents = out.events.size() - events;
+  return out;
+}
+
+const Stride* lastOf(const std::vector<Stride>& strides, Side side) {
+  const Stride* last = nullptr;
+  for (const Stride& s : strides)
+    if (s.side == side && (!last || s.endS > last->endS)) last = &s;
+  return last;
+}
+
+} // namespace
+
+class TestLiveStages : public QObject {
+  Q_OBJECT
+private slots:
+  // The live view shows each stride's stride length, step length, speed, cadence and knee range
+  // within 1.5 s of device time after the stride's closing foot strike (issue 12's "done
+  // means"). Device time: the frame index of the push that brought the stride, never a clock.
+  void streaming_givesEachStridesParameters_within1p5sOfDeviceTime() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 11);
+    const AnalysisResult offline = analyze(s.recording);
+    const LiveRun live = runLive(s.recording);
+    QVERIFY(live.strides.size() >= offline.strides.size() * 8 / 10);
+    const std::size_t streamed = live.strides.size() - live.flushedStrides;
+    QVERIFY(streamed >= offline.strides.size() * 7 / 10);
+    // Strides that closed before the sensors were aligned come with the alignment (the steps
+    // before it are not lost); every later one within 1.5 s.
+    double worstLatencyS = 0.0;
+    std::size_t timed = 0;
+    for (std::size_t i = 0; i < streamed; ++i) {
+      if (live.strides[i].endS < live.trackingFromS) continue;
+      worstLatencyS = std::max(worstLatencyS, live.strideLatencyS[i]);
+      ++timed;
+    }
+    qInfo("live strides %zu (%zu at finish) of %zu offline; tracking from %.2f s; worst latency of %zu strides %.2f s "
+          "after the closing foot strike",
+          live.strides.size(), live.flushedStrides, offline.strides.size(), live.trackingFromS, timed, worstLatencyS);
+    QVERIFY(timed >= offline.strides.size() * 7 / 10);
+    QVERIFY2(worstLatencyS <= 1.5, qPrintable(QString::number(worstLatencyS)));
+    // Filled in, and near the offline values of the same strides: the live window sees less of
+    // the walk (no two-pass alignment, lengths from the strides so far, footprints from 12 s),
+    // but the same stages over the same events; a stride length within 3 % and a knee range
+    // within 2 deg of the offline one, in the median (measured: under 0.1 % and 0.1 deg).
+    std::vector<double> lengthErr, kneeErr;
+    int filled = 0;
+    for (const Stride& l : live.strides) {
+      if (std::isfinite(l.strideLengthM) && std::isfinite(l.stepLengthM) && std::isfinite(l.speedMS) &&
+          std::isfinite(l.kneeRomDeg))
+        ++filled;
+      for (const Stride& o : offline.strides) {
+        if (o.side != l.side || std::abs(o.startS - l.startS) > 0.03) continue;
+        lengthErr.push_back(std::abs(l.strideLengthM - o.strideLengthM) / o.strideLengthM);
+        kneeErr.push_back(std::abs(l.kneeRomDeg - o.kneeRomDeg));
+      }
+    }
+    qInfo("filled %d of %zu; median stride length off by %.2f %%, knee range by %.2f deg (%zu matched)", filled,
+          live.strides.size(), 100.0 * median(lengthErr), median(kneeErr), lengthErr.size());
+    QVERIFY(filled >= static_cast<int>(live.strides.size()) * 9 / 10);
+    QVERIFY(lengthErr.size() >= live.strides.size() * 8 / 10);
+    QVERIFY(median(lengthErr) < 0.03);
+    QVERIFY(median(kneeErr) < 2.0);
+    // The summaries come with the strides: cadence, speed and distance as offline, within 10 %.
+    QVERIFY(live.summary.has_value());
+    qInfo("live cadence %.1f speed %.2f distance %.2f; offline %.1f %.2f %.2f", live.summary->cadenceStepsMin,
+          live.summary->walkingSpeedMS, live.summary->distanceM, offline.cadenceStepsMin, offline.walkingSpeedMS,
+          offline.distanceM);
+    QVERIFY(std::abs(live.summary->cadenceStepsMin - offline.cadenceStepsMin) < 0.10 * offline.cadenceStepsMin);
+    QVERIFY(std::abs(live.summary->walkingSpeedMS - offline.walkingSpeedMS) < 0.10 * offline.walkingSpeedMS);
+    QVERIFY(std::abs(live.summary->distanceM - offline.distanceM) < 0.10 * offline.distanceM);
+  }
+
+  // Update::limbs is set when the estimate changed, and the estimate converges: it starts from
+  // the population values and ends estimated, near the offline fit.
+  void streaming_limbLengthsConverge() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 11);
+    const AnalysisResult offline = analyze(s.recording);
+    const LiveRun live = runLive(s.recording);
+    QVERIFY(live.limbs.size() >= 2);
+    QCOMPARE(live.limbs.front().source, ValueSource::Population);
+    const LimbLengths& last = live.limbs.back();
+    qInfo("live limbs thigh %.3f shank %.3f (%zu updates); offline %.3f %.3f", last.thighM, last.shankM,
+          live.limbs.size(), offline.limbs.thighM, offline.limbs.shankM);
+    QCOMPARE(last.source, ValueSource::Estimated);
+    // Within 3 cm of the offline estimate (its own error on this walk is about 2 cm).
+    QVERIFY(std::abs(last.thighM - offline.limbs.thighM) < 0.03);
+    QVERIFY(std::abs(last.shankM - offline.limbs.shankM) < 0.03);
+  }
+
+  // finish() gives every event and stride still waiting for look-ahead: the live analysis ends
+  // on the offline analysis's last stride of each leg, and its last events.
+  void finish_flushesEverything_andEndsOnTheOfflineLastStride() {
+    sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 5);
+    // Stopped mid-walk, as Stop recording does: the last half cycle of events and the last
+    // strides wait for look-ahead that never comes.
+    const auto keep = static_cast<std::size_t>(16.3 * s.recording.rateHz);
+    QVERIFY(s.recording.frames.size() > keep);
+    s.recording.frames.resize(keep);
+    const AnalysisResult offline = analyze(s.recording);
+    const LiveRun live = runLive(s.recording);
+    QVERIFY(live.flushedEvents > 0); // the last half cycle waited for the flush
+    for (Side side : kBothSides) {
+      const Stride* o = lastOf(offline.strides, side);
+      const Stride* l = lastOf(live.strides, side);
+      QVERIFY(o && l);
+      qInfo("%s: last stride offline %.3f-%.3f s, live %.3f-%.3f s", side == Side::Left ? "left" : "right", o->startS,
+            o->endS, l->startS, l->endS);
+      // The same stride: its foot strikes within a sample (live and offline events agree to a
+      // fraction of one, tests/gait/test_pipeline.cpp).
+      QVERIFY(std::abs(o->endS - l->endS) < 0.01);
+      QVERIFY(std::abs(o->startS - l->startS) < 0.01);
+    }
+    const GaitEvent& lastOffline = offline.events.back();
+    QVERIFY(std::any_of(live.events.begin(), live.events.end(), [&](const GaitEvent& e) {
+      return e.side == lastOffline.side && e.type == lastOffline.type && std::abs(e.timeS - lastOffline.timeS) < 0.01;
+    }));
+  }
+
+  // The live events come from the detector EventParams chooses, as offline: with the
+  // Aminian 2002 rule the live events are that rule's offline events.
+  void streaming_usesTheChosenEventDetector() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.protocol.segments = {sim::WalkSegment::straight(12)};
+    const sim::Simulation s = sim::simulate(sc, 9);
+    PipelineParams p;
+    p.events.rule = ShankEventRule::Aminian2002;
+    const AnalysisResult offline = analyze(s.recording, p);
+    const AnalysisResult ours = analyze(s.recording);
+    const LiveRun live = runLive(s.recording, p);
+    auto matched = [](const std::vector<GaitEvent>& from, const std::vector<GaitEvent>& in) {
+      int n = 0;
+      for (const GaitEvent& e : from)
+        n += std::any_of(in.begin(), in.end(), [&](const GaitEvent& l) {
+          return l.side == e.side && l.type == e.type && std::abs(l.timeS - e.timeS) < 0.005;
+        });
+      return n;
+    };
+    const int same = matched(offline.events, live.events);
+    qInfo("live (aminian2002) matched %d of %zu offline aminian2002 events, %d of %zu of ours", same,
+          offline.events.size(), matched(ours.events, live.events), ours.events.size());
+    QVERIFY(same >= static_cast<int>(offline.events.size()) * 95 / 100);
+    // The rules differ: had the live path kept its own detector, it would match ours instead.
+    QVERIFY(matched(ours.events, live.events) < same);
+  }
+
+  // What the live path cannot do as analyze() does is refused with a message that names the
+  // setting, not run differently; the paper's method (causal filter first) is honoured.
+  void streaming_refusesParamsItCannotHonour() {
+    PipelineParams zeroPhaseFirst;
+    zeroPhaseFirst.cleaning.filterBeforeOrientation = true;
+    zeroPhaseFirst.cleaning.zeroPhaseOffline = true;
+    PipelineParams footprintPath;
+    footprintPath.spatial.distanceFromFootPaths = false;
+    for (const auto& [params, name] :
+         {std::pair{zeroPhaseFirst, "zeroPhaseOffline"}, std::pair{footprintPath, "distanceFromFootPaths"}}) {
+      try {
+        StreamingAnalyzer live(100.0, params);
+        QFAIL("accepted Params the live path cannot honour");
+      } catch (const AnalysisError& e) {
+        QVERIFY2(e.message.find(name) != std::string::npos, e.message.c_str());
+      }
+    }
+    QVERIFY_THROWS_EXCEPTION(AnalysisError, StreamingAnalyzer(5.0));
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 7);
+    const LiveRun paper = runLive(s.recording, PipelineParams::paper());
+    qInfo("paper's method live: %zu strides, %zu events", paper.strides.size(), paper.events.size());
+    QVERIFY(paper.strides.size() >= 10);
+  }
+
+  // The guide asks for 5 s of standing: the live analysis counts it while the patient stands,
+  // and a shorter one is said with how long it lasted.
+  void streaming_saysHowLongTheStandingLasted() {
+    sim::Scenario sc = sim::scenario("normal-straight");
+    sc.protocol.standingS = 2.5;
+    sc.protocol.segments = {sim::WalkSegment::straight(6)};
+    const sim::Simulation s = sim::simulate(sc, 3);
+    const LiveRun live = runLive(s.recording);
+    const double longest = *std::max_element(live.standingS.begin(), live.standingS.end());
+    qInfo("standing counted up to %.2f s", longest);
+    QVERIFY(longest > 1.5 && longest < 3.0);
+    const auto said = std::find_if(live.warnings.begin(), live.warnings.end(), [](const std::string& w) {
+      return w.find("standing still lasted only") != std::string::npos && w.find("5.0 s asked") != std::string::npos;
+    });
+    QVERIFY(said != live.warnings.end());
+    qInfo("%s", said->c_str());
+  }
+};
+
+QTEST_MAIN(TestLiveStages)
+#include "test_live_stages.moc"
