@@ -344,14 +344,31 @@ void LivePanel::onBatch(const device::LiveBatch& batch) {
   a.events = batch.events;
   a.strides = batch.strides;
   a.limbs = batch.limbs;
+  a.summary = batch.summary;
   a.warnings = batch.warnings;
   model_->appendLive(std::move(a));
+  // The guide's 5 s of standing (CleaningParams::preferredStandingS): counted while the patient
+  // stands, and a shorter calibration says how long it got.
+  const double askedS = CleaningParams{}.preferredStandingS;
+  const bool shortStanding = batch.standingS < askedS;
+  const QString got = QLocale().toString(batch.standingS, 'f', 1);
   using State = StreamingAnalyzer::State;
   switch (batch.state) {
-  case State::WaitingForStanding: state_->setText(tr("Stand still, feet together, for 5 s.")); break;
-  case State::Calibrating: state_->setText(tr("Calibrating: keep still.")); break;
-  case State::WaitingForWalk: state_->setText(tr("Calibrated: start walking.")); break;
-  case State::Tracking: state_->setText(tr("Tracking the walk.")); break;
+  case State::WaitingForStanding: state_->setText(tr("Stand still, feet together, for %1 s.").arg(askedS)); break;
+  case State::Calibrating:
+    state_->setText(shortStanding ? tr("Calibrating: keep still (%1 of %2 s).").arg(got).arg(askedS)
+                                  : tr("Calibrated: start walking."));
+    break;
+  case State::WaitingForWalk:
+    state_->setText(shortStanding
+                        ? tr("Calibrated on %1 s of standing (%2 s asked): start walking.").arg(got).arg(askedS)
+                        : tr("Calibrated: start walking."));
+    break;
+  case State::Tracking:
+    state_->setText(shortStanding
+                        ? tr("Tracking the walk (calibrated on %1 s of standing, %2 s asked).").arg(got).arg(askedS)
+                        : tr("Tracking the walk."));
+    break;
   }
 }
 

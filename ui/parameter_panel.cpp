@@ -261,7 +261,10 @@ void ParameterPanel::rebuild() {
   };
 
   const double speed = r.walkingSpeedMS;
-  section(tr("Per side: mean \u00B1 SD"));
+  // Live values come from the strides so far, through the same stages as the offline analysis,
+  // which refines them after Stop (limb lengths from every stride, the two-pass alignment).
+  const bool live = model_->isLive();
+  section(live ? tr("Per side: mean \u00B1 SD (live, provisional)") : tr("Per side: mean \u00B1 SD"));
   for (const clinical::StrideQuantity& q : clinical::strideQuantities()) {
     const QString label = clinicalText(q.label);
     const int row = addRow(q.unit.empty() ? label : tr("%1 (%2)").arg(label, clinicalText(q.unit)));
@@ -289,7 +292,7 @@ void ParameterPanel::rebuild() {
     }
   }
 
-  section(tr("Whole walk"));
+  section(live ? tr("Whole walk (live, provisional)") : tr("Whole walk"));
   {
     const int row = addRow(tr("Walking speed (m/s)"));
     const clinical::Norm norm = clinical::walkingSpeedNorm();
@@ -316,6 +319,7 @@ void ParameterPanel::rebuild() {
   lengthRow(tr("Hip width (m)"), r.hipWidthM, kNaN, r.hipWidthSource);
 
   QStringList notes;
+  if (live) notes << tr("Live values are provisional, from the strides so far: the analysis after Stop refines them.");
   notes << tr("Symmetry: 100 \u00D7 |left \u2212 right| / their mean (Eq. 17); %1 (%2).")
                .arg(clinicalText(clinical::symmetryNorm().text), clinicalText(clinical::symmetryNorm().source));
   notes << tr("Means leave out strides in turns, with gaps or sensor problems, with irregular timing, and the first "

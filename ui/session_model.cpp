@@ -64,17 +64,25 @@ void SessionModel::appendLive(LiveAppend batch) {
     if (std::find(result_.warnings.begin(), result_.warnings.end(), w) == result_.warnings.end())
       result_.warnings.push_back(std::move(w));
   }
-  const bool gaitChanged = !batch.events.empty() || !batch.strides.empty() || batch.limbs.has_value();
+  const bool gaitChanged =
+      !batch.events.empty() || !batch.strides.empty() || batch.limbs.has_value() || batch.summary.has_value();
   result_.events.insert(result_.events.end(), batch.events.begin(), batch.events.end());
   result_.strides.insert(result_.strides.end(), batch.strides.begin(), batch.strides.end());
   if (batch.limbs) result_.limbs = *batch.limbs;
+  if (batch.summary) {
+    // The provisional summaries core gives with the strides; the offline pass refines them.
+    result_.summary = batch.summary->summary;
+    result_.symmetry = batch.summary->symmetry;
+    result_.distanceM = batch.summary->distanceM;
+    result_.walkingSpeedMS = batch.summary->walkingSpeedMS;
+    result_.cadenceStepsMin = batch.summary->cadenceStepsMin;
+  }
   indexPosesFrom(first);
   if (gaitChanged) {
     std::stable_sort(result_.events.begin(), result_.events.end(),
                      [](const GaitEvent& a, const GaitEvent& b) { return a.timeS < b.timeS; });
     std::stable_sort(result_.strides.begin(), result_.strides.end(),
                      [](const Stride& a, const Stride& b) { return a.startS < b.startS; });
-    refreshLiveSummary();
     indexStrides();
   }
   if (result_.poses.size() > first) emit posesAppended(first);
@@ -179,16 +187,6 @@ void SessionModel::indexStrides() {
     if (e.type == EventType::FootStrike) footStrikesS_.push_back(e.timeS);
   }
   std::sort(footStrikesS_.begin(), footStrikesS_.end());
-}
-
-void SessionModel::refreshLiveSummary() {
-  // The same summaries the offline analysis gives, from core, over the strides known so far.
-  result_.summary = summarise(result_.strides);
-  const SideSummary& l = at(result_.summary, Side::Left);
-  const SideSummary& r = at(result_.summary, Side::Right);
-  result_.symmetry.stepLengthPct = symmetryIndexPct(l.stepLengthM.mean, r.stepLengthM.mean);
-  result_.symmetry.swingTimePct = symmetryIndexPct(l.swingTimeS.mean, r.swingTimeS.mean);
-  result_.symmetry.stanceTimePct = symmetryIndexPct(l.stanceTimeS.mean, r.stanceTimeS.mean);
 }
 
 } // namespace gt::ui

@@ -42,6 +42,7 @@ struct LiveAppend {
   std::vector<GaitEvent> events;
   std::vector<Stride> strides;
   std::optional<LimbLengths> limbs;
+  std::optional<GaitSummary> summary; // core's, over every live stride so far
   std::vector<std::string> warnings;
 };
 
@@ -100,7 +101,6 @@ signals:
 private:
   void indexPosesFrom(std::size_t first);
   void indexStrides();
-  void refreshLiveSummary();
 
   Mode mode_ = Mode::Empty;
   QString title_, sourcePath_;

@@ -152,6 +152,8 @@ Block::Block(Qt3DCore::QEntity* parent, const SharedMeshes& meshes, Qt3DRender::
   entity_->addComponent(transform_);
 }
 
+void Block::setVisible(bool visible) { entity_->setEnabled(visible); }
+
 void Block::place(const QVector3D& centreM, const QQuaternion& rotation) {
   // A rotation in the gait frame, seen in Qt3D's frame.
   const QQuaternion w = worldRotation();

@@ -74,6 +74,7 @@ class Block {
 public:
   Block(Qt3DCore::QEntity* parent, const SharedMeshes& meshes, Qt3DRender::QMaterial* material, const QVector3D& sizeM);
   void place(const QVector3D& centreM, const QQuaternion& rotation);
+  void setVisible(bool visible);
 
 private:
   Qt3DCore::QEntity* entity_;

@@ -313,6 +313,7 @@ void SkeletonView::onReset() {
   trackedM_.reset();
   rebuildGround();
   rebuildFootprints();
+  setSkeletonVisible(model_->hasPoses());
   // A file's patient may have an affected side: ghost the sound leg onto it when asked for.
   if (model_->hasPoses()) {
     showPose(model_->poseIndexAt(playback_->timeS()));
@@ -320,7 +321,17 @@ void SkeletonView::onReset() {
   }
 }
 
+void SkeletonView::setSkeletonVisible(bool visible) {
+  if (visible == skeletonVisible_) return;
+  skeletonVisible_ = visible;
+  for (auto& s : segments_) s->setVisible(visible);
+  for (auto& j : joints_) j->setVisible(visible);
+  for (auto& f : feet_) f->setVisible(visible);
+  pelvis_->setVisible(visible);
+}
+
 void SkeletonView::onPosesAppended() {
+  setSkeletonVisible(true);
   if (model_->footprints().size() != footprintsBuilt_) rebuildFootprints();
   // Live walks leave the ground laid out so far: extend it before the walker reaches its edge.
   const Pose& p = model_->result().poses.back();

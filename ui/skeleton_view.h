@@ -82,6 +82,10 @@ private:
   void onPosesAppended();
   void showTime(double timeS);
   void showPose(std::size_t i);
+  // No pose to show (a live view waiting for its standing still): no skeleton either, rather
+  // than the last one frozen mid-stride (issue 15).
+  void setSkeletonVisible(bool visible);
+  bool skeletonVisible_ = true;
   void rebuildGround();
   void rebuildFootprints();
   void updateTrails(std::size_t i);

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-gt_add_test(NAME test_live_session SOURCES test_live_session.cpp LIBS gt_device gt_emulator gt_io LABELS device TIMEOUT 120)
+gt_add_test(NAME test_live_session SOURCES test_live_session.cpp LIBS gt_device gt_emulator gt_io gt_sim LABELS device TIMEOUT 120)
 gt_add_test(NAME test_record_cli SOURCES test_record_cli.cpp LIBS gt_session gt_emulator LABELS device session TIMEOUT 240)
 add_dependencies(test_record_cli gaittracker-cli)
 # It and the GUI's live test both write the remembered port (the same settings file in test mode).

@@ -6,6 +6,7 @@
 #include "core/io/files.h"
 #include "core/io/recording_csv.h"
 #include "core/io/session/session.h"
+#include "core/sim/simulate.h"
 #include "tests/support/emulator_thread.h"
 #include "ui/device/live_session.h"
 #include "ui/device/port_discovery.h"
@@ -15,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -184,6 +186,50 @@ private slots:
     QVERIFY(!c.interrupted);
     QCOMPARE(c.info.kitId, std::string("GT-EMULATOR")); // learnt from the kit's INFO reply
     QVERIFY(std::none_of(c.events.begin(), c.events.end(), [](const auto& e) { return e.kind == "gap"; }));
+  }
+
+  // Stop ends the stream: the live analysis's finish() gives the events and strides that waited
+  // for look-ahead (issue 12), and they reach the batch listener before stop() returns, so that
+  // the live view ends on the stride the offline analysis of the same session ends on.
+  void stop_flushesWhatWaitedForLookAhead_andEndsOnTheOfflineLastStride() {
+    sim::Simulation walk = sim::simulate(sim::scenario("normal-straight"), 5);
+    walk.recording.frames.resize(static_cast<std::size_t>(16.3 * walk.recording.rateHz)); // stopped mid-walk
+    emu::Options o;
+    o.speed = 20.0;
+    o.linkPath = dir_.filePath("kit-walk").toStdString();
+    EmulatorThread emu(walk.recording, o);
+    LiveConfig cfg;
+    cfg.ports = {QString::fromStdString(o.linkPath)};
+    cfg.sessionPath = dir_.filePath("walk.gts");
+    cfg.info = info();
+    LiveSession live(cfg);
+    std::size_t frames = 0;
+    std::vector<GaitEvent> events;
+    std::vector<Stride> strides;
+    connect(&live, &LiveSession::batchReady, this, [&](const LiveBatch& b) {
+      frames += b.frames.size();
+      events.insert(events.end(), b.events.begin(), b.events.end());
+      strides.insert(strides.end(), b.strides.begin(), b.strides.end());
+    });
+    live.start();
+    QTRY_VERIFY_WITH_TIMEOUT(emu.emulator.counters().finished.load(), 30000);
+    QTRY_COMPARE_WITH_TIMEOUT(frames, walk.recording.frames.size(), 10000);
+    QTest::qWait(300); // any batch still coalescing
+    const std::size_t eventsBefore = events.size();
+    QVERIFY(live.stop());
+    QVERIFY2(events.size() > eventsBefore, "stop() gave no event that waited for look-ahead");
+    const AnalysisResult offline = analyze(io::session::loadSessionRecording(cfg.sessionPath.toStdString()));
+    for (Side side : kBothSides) {
+      auto last = [side](const std::vector<Stride>& v) {
+        double endS = -1.0;
+        for (const Stride& s : v)
+          if (s.side == side) endS = std::max(endS, s.endS);
+        return endS;
+      };
+      qInfo("last stride's end: live %.3f s, offline %.3f s", last(strides), last(offline.strides));
+      // The same foot strike: live and offline events agree to a fraction of a sample.
+      QVERIFY(std::abs(last(strides) - last(offline.strides)) < 0.01);
+    }
   }
 
   void corruptionAndADisconnect_keepEveryIntactFrameAndLogTheRest() {

@@ -10,13 +10,18 @@
 #include "tests/support/emulator_thread.h"
 #include "ui/device/port_discovery.h"
 #include "ui/live_panel.h"
+#include "ui/parameter_panel.h"
 #include "ui/playback_controller.h"
 #include "ui/session_model.h"
 
 #include <QComboBox>
+#include <QLocale>
+#include <QTableWidget>
 #include <QTemporaryDir>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <sys/stat.h>
 #include <thread>
 
@@ -29,6 +34,31 @@ using gt::testing::EmulatorThread;
 
 // Device time shown so far.
 double shownS(const SessionModel& m) { return m.hasPoses() ? m.endS() - m.startS() : 0.0; }
+
+// The parameter panel's text in the first side's column of the row whose name starts so.
+QString panelValue(ParameterPanel& panel, const QString& name) {
+  const QTableWidget* t = panel.table();
+  for (int r = 0; r < t->rowCount(); ++r) {
+    const QTableWidgetItem* n = t->item(r, 0);
+    if (n && n->text().startsWith(name)) return t->item(r, 1) ? t->item(r, 1)->text() : QString();
+  }
+  return {};
+}
+
+// A number shown (the panel shows "-" for none), read back.
+double shownNumber(ParameterPanel& panel, const QString& name) {
+  const QString text = panelValue(panel, name);
+  bool ok = false;
+  const double v = QLocale().toDouble(text.section(QLatin1Char(' '), 0, 0), &ok);
+  return ok ? v : std::nan("");
+}
+
+bool panelHasSection(ParameterPanel& panel, const QString& words) {
+  const QTableWidget* t = panel.table();
+  for (int r = 0; r < t->rowCount(); ++r)
+    if (t->item(r, 0) && t->item(r, 0)->text().contains(words)) return true;
+  return false;
+}
 
 } // namespace
 
@@ -72,6 +102,46 @@ private slots:
     QCOMPARE(next.findChild<QComboBox*>()->currentText(), link_);
     w_->live()->disconnectKit();
     QVERIFY(!w_->live()->isConnected());
+    QVERIFY(!model->isLive());
+  }
+
+  // Issue 12: while streaming, the live view fills in each stride's provisional parameters and
+  // the walk's cadence and speed, from the same stages as the offline analysis, marked
+  // provisional; not "-" until the recording is analysed.
+  void streaming_fillsStrideLengthCadenceAndSpeed() {
+    SessionModel* model = w_->model();
+    ParameterPanel& panel = *w_->parameters();
+    w_->live()->connectKit();
+    QVERIFY(model->isLive());
+    const auto stridesWithLength = [&] {
+      const auto& s = model->result().strides;
+      return std::count_if(s.begin(), s.end(), [](const Stride& x) { return std::isfinite(x.strideLengthM); });
+    };
+    // The loop may have joined mid-walk: the live analysis waits for the demo's standing (19 s a
+    // loop at 3x), then about two gait cycles to align.
+    // A dozen strides: the walk's speed counts the first step off the standing, as offline, and
+    // over the first few strides that step weighs more than over the walk.
+    QTRY_VERIFY_WITH_TIMEOUT(stridesWithLength() >= 12, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(std::isfinite(shownNumber(panel, QStringLiteral("Stride length"))) &&
+                                 std::isfinite(shownNumber(panel, QStringLiteral("Cadence"))) &&
+                                 std::isfinite(shownNumber(panel, QStringLiteral("Walking speed"))),
+                             10000);
+    QVERIFY(model->isLive()); // still streaming
+    // The demo's walker, as the offline analysis of resources/demo/demo-normal.csv has it:
+    // strides of 1.34 m at 105 steps/min. The live values are over the strides so far, part of
+    // a loop: within 20 % of those. The walk's speed so far is its stride length over its cycle
+    // time (cadence / 120) on the straight stretches it has seen, within 20 % (the offline
+    // 1.07 m/s is over the whole loop, its turns and stops included).
+    const double strideM = shownNumber(panel, QStringLiteral("Stride length"));
+    const double cadence = shownNumber(panel, QStringLiteral("Cadence"));
+    const double speed = shownNumber(panel, QStringLiteral("Walking speed"));
+    qInfo("live: stride %.2f m, cadence %.0f steps/min, speed %.2f m/s", strideM, cadence, speed);
+    QVERIFY(std::abs(strideM - 1.34) < 0.2 * 1.34);
+    QVERIFY(std::abs(cadence - 105.0) < 0.2 * 105.0);
+    const double strideSpeed = strideM * cadence / 120.0;
+    QVERIFY(std::abs(speed - strideSpeed) < 0.2 * strideSpeed);
+    QVERIFY(panelHasSection(panel, QStringLiteral("provisional")));
+    w_->live()->disconnectKit();
     QVERIFY(!model->isLive());
   }
 

@@ -2,7 +2,9 @@
 #include "ui/device/live_session.h"
 #include "ui/device/workers.h"
 
+#include <QCoreApplication>
 #include <QDeadlineTimer>
+#include <QEvent>
 #include <QMetaObject>
 
 #include <chrono>
@@ -518,30 +520,47 @@ AnalysisWorker::AnalysisWorker(const PipelineParams& params, int batchIntervalMs
 }
 
 void AnalysisWorker::setRate(double rateHz) {
-  if (!analyzer_) analyzer_.emplace(rateHz, params_);
+  if (analyzer_) return;
+  try {
+    analyzer_.emplace(rateHz, params_);
+  } catch (const AnalysisError& e) {
+    // Params the live path cannot honour: said once, and the link goes on recording.
+    emit failed(QString::fromStdString(e.message));
+  }
+}
+
+void AnalysisWorker::take(StreamingAnalyzer::Update&& u) {
+  pending_.poses.insert(pending_.poses.end(), u.poses.begin(), u.poses.end());
+  pending_.events.insert(pending_.events.end(), u.events.begin(), u.events.end());
+  pending_.strides.insert(pending_.strides.end(), u.strides.begin(), u.strides.end());
+  pending_.warnings.insert(pending_.warnings.end(), u.warnings.begin(), u.warnings.end());
+  if (u.limbs) pending_.limbs = u.limbs;
+  if (u.summary) pending_.summary = u.summary;
+  pending_.state = u.state;
+  pending_.standingS = u.standingS;
 }
 
 void AnalysisWorker::onFrames(const FrameBatch& batch) {
   if (!analyzer_) return; // the link sends frames only after the rate
   for (std::size_t k = 0; k < batch.frames.size(); ++k) {
-    StreamingAnalyzer::Update u = analyzer_->push(batch.frames[k]);
+    take(analyzer_->push(batch.frames[k]));
     pending_.frames.push_back(batch.frames[k]);
     pending_.arrivalNs.push_back(batch.arrivalNs[k]);
-    pending_.poses.insert(pending_.poses.end(), u.poses.begin(), u.poses.end());
-    pending_.events.insert(pending_.events.end(), u.events.begin(), u.events.end());
-    pending_.strides.insert(pending_.strides.end(), u.strides.begin(), u.strides.end());
-    pending_.warnings.insert(pending_.warnings.end(), u.warnings.begin(), u.warnings.end());
-    if (u.limbs) pending_.limbs = u.limbs;
-    pending_.state = u.state;
   }
   if (!batchTimer_.isActive()) batchTimer_.start();
 }
 
+void AnalysisWorker::finishStream() {
+  if (analyzer_) take(analyzer_->finish());
+}
+
 void AnalysisWorker::flush() {
-  if (pending_.frames.empty()) return;
+  const bool gait = !pending_.events.empty() || !pending_.strides.empty() || pending_.limbs || pending_.summary;
+  if (pending_.frames.empty() && !gait) return;
   LiveBatch out = std::move(pending_);
   pending_ = LiveBatch{};
   pending_.state = out.state;
+  pending_.standingS = out.standingS;
   emit batchReady(out);
 }
 
@@ -555,7 +574,9 @@ LiveSession::LiveSession(LiveConfig config, PortFactory factory, QObject* parent
   analysisThread_.setObjectName("gt-analysis");
 }
 
-LiveSession::~LiveSession() { stop(); }
+// Not stop(): it hands the last batches to the listeners, which may be half destroyed by now
+// (a panel that owns this session).
+LiveSession::~LiveSession() { stopWorkers(5000); }
 
 void LiveSession::start() {
   if (running_) return;
@@ -572,6 +593,7 @@ void LiveSession::start() {
   connect(link_, &LinkWorker::rateConfirmed, this, &LiveSession::rateConfirmed);
   connect(link_, &LinkWorker::linkSilent, this, &LiveSession::linkSilent);
   connect(analysis_, &AnalysisWorker::batchReady, this, &LiveSession::batchReady);
+  connect(analysis_, &AnalysisWorker::failed, this, &LiveSession::errorOccurred);
   connect(link_, &LinkWorker::linkStateChanged, this, &LiveSession::linkStateChanged);
   connect(link_, &LinkWorker::statsChanged, this, &LiveSession::statsChanged);
   connect(link_, &LinkWorker::errorOccurred, this, &LiveSession::errorOccurred);
@@ -582,6 +604,14 @@ void LiveSession::start() {
 }
 
 bool LiveSession::stop(int timeoutMs) {
+  const bool done = stopWorkers(timeoutMs);
+  // The last batches are queued to this thread: delivered before stop() returns, so that the
+  // live view has them before it hands over to the recorded session.
+  QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
+  return done;
+}
+
+bool LiveSession::stopWorkers(int timeoutMs) {
   if (!running_) return true;
   running_ = false;
   const QDeadlineTimer deadline(timeoutMs);
@@ -594,9 +624,12 @@ bool LiveSession::stop(int timeoutMs) {
   // Queued behind the frames the link handed over before it ended, so that none is dropped.
   AnalysisWorker* analysis = analysis_;
   QThread* analysisThread = &analysisThread_;
+  // The stream has ended: the events and strides that waited for look-ahead come now (the last
+  // half cycle of events, the last strides), as the offline analysis has them.
   QMetaObject::invokeMethod(
       analysis,
       [analysis, analysisThread] {
+        analysis->finishStream();
         analysis->flush();
         analysisThread->quit();
       },

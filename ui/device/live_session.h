@@ -61,8 +61,10 @@ struct LiveBatch {
   std::vector<GaitEvent> events;
   std::vector<Stride> strides;
   std::optional<LimbLengths> limbs;
+  std::optional<GaitSummary> summary; // provisional, over every stride so far (core's summariseGait)
   std::vector<std::string> warnings;
   StreamingAnalyzer::State state = StreamingAnalyzer::State::WaitingForStanding;
+  double standingS = 0.0; // StreamingAnalyzer::Update::standingS of the batch's last frame
 };
 
 class LinkWorker;
@@ -75,7 +77,9 @@ public:
   ~LiveSession() override; // stops with a bounded wait
 
   void start();
-  // Closes the session file cleanly and ends both threads; waits at most timeoutMs.
+  // Closes the session file cleanly and ends both threads; waits at most timeoutMs. The stream
+  // has ended: the analysis gives what waited for look-ahead (StreamingAnalyzer::finish), and
+  // the last batches reach batchReady's listeners before stop() returns.
   // False when a thread did not end in time (it is left to finish, never terminated).
   bool stop(int timeoutMs = 5000);
   void addMarker(const QString& label);
@@ -93,6 +97,7 @@ signals:
   void linkSilent(const QString& message);
 
 private:
+  bool stopWorkers(int timeoutMs); // stop() without handing over the last batches
   LiveConfig config_;
   PortFactory factory_;
   QThread linkThread_;

@@ -73,16 +73,20 @@ public:
 public slots:
   void setRate(double rateHz); // before the first frames
   void onFrames(const gt::device::FrameBatch& batch);
+  // The stream has ended: every event and stride still waiting for look-ahead, into the batch.
+  void finishStream();
   void flush();
 
 signals:
   void batchReady(const gt::device::LiveBatch& batch);
+  void failed(const QString& message); // the analysis cannot run with these Params or this rate
 
 private:
   PipelineParams params_;
   std::optional<StreamingAnalyzer> analyzer_; // made once the rate is confirmed
   LiveBatch pending_;
   QTimer batchTimer_;
+  void take(StreamingAnalyzer::Update&& u);
 };
 
 } // namespace gt::device
