@@ -4,6 +4,10 @@ find_package(benchmark REQUIRED)
 add_executable(io_speed io_speed.cpp)
 target_link_libraries(io_speed PRIVATE gt_io benchmark::benchmark gt_warnings)
 
+# The live analysis's cost per stride over a 30-minute session (a program printing figures).
+add_executable(live_stages live_stages.cpp)
+target_link_libraries(live_stages PRIVATE gt_gait gt_sim gt_warnings)
+
 # The live path's latency and throughput (a program printing figures, not Google Benchmark).
 if(GT_BUILD_GUI)
   add_executable(live_latency live_latency.cpp)
