@@ -13,10 +13,12 @@ add_library(gt_gait STATIC
   walked_distance.cpp
   strides.cpp
   legs.cpp
+  leg_stages.cpp
   lengths.cpp
   footprints.cpp
   skeleton.cpp
   parameters.cpp
+  live_window.cpp
   streaming.cpp
   params.cpp
   tracking.cpp
