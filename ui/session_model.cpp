@@ -33,6 +33,8 @@ void SessionModel::setAnalysis(AnalysisResult result, const QString& sourcePath,
   stance_ = {};
   inStance_ = {};
   footprints_.clear();
+  coreFootprints_ = true;
+  for (const gt::Footprint& f : result_.footprints) addFootprint(f);
   indexPosesFrom(0);
   indexStrides();
   emit reset();
@@ -52,6 +54,7 @@ void SessionModel::beginLive(double rateHz, double t0S, const QString& title) {
   stance_ = {};
   inStance_ = {};
   footprints_.clear();
+  coreFootprints_ = false;
   emit reset();
 }
 
@@ -68,6 +71,12 @@ void SessionModel::appendLive(LiveAppend batch) {
   result_.events.insert(result_.events.end(), batch.events.begin(), batch.events.end());
   result_.strides.insert(result_.strides.end(), batch.strides.begin(), batch.strides.end());
   if (batch.limbs) result_.limbs = *batch.limbs;
+  if (!batch.footprints.empty()) {
+    if (!coreFootprints_) footprints_.clear(); // core's replace the provisional ones
+    coreFootprints_ = true;
+    for (const gt::Footprint& f : batch.footprints) addFootprint(f);
+    result_.footprints.insert(result_.footprints.end(), batch.footprints.begin(), batch.footprints.end());
+  }
   indexPosesFrom(first);
   if (gaitChanged) {
     std::stable_sort(result_.events.begin(), result_.events.end(),
@@ -150,16 +159,19 @@ void SessionModel::indexPosesFrom(std::size_t first) {
     const double t = result_.t0S + static_cast<double>(p.index) / rate;
     poseTimesS_.push_back(t);
     for (Side side : kBothSides) {
-      const int s = index(side);
-      auto& runs = stance_[static_cast<std::size_t>(s)];
-      if (p.stance[s] && !inStance_[s]) {
+      auto& runs = at(stance_, side);
+      const bool standing = at(p.stance, side);
+      if (standing && !at(inStance_, side)) {
         runs.push_back(Interval{t, t});
-        stanceStartPose_[s] = i;
-        footprintPlaced_[s] = false;
+        at(stanceStartPose_, side) = i;
+        at(footprintPlaced_, side) = false;
       }
-      if (p.stance[s]) runs.back().endS = t;
-      inStance_[s] = p.stance[s];
-      if (p.stance[s] && !footprintPlaced_[s] && i - stanceStartPose_[s] >= kFootprintSettleFrames) {
+      if (standing) runs.back().endS = t;
+      at(inStance_, side) = standing;
+      // Live, until the batches bring core's footprints (the streaming analyser's to give): the
+      // settled stance ankle.
+      if (!coreFootprints_ && standing && !at(footprintPlaced_, side) &&
+          i - at(stanceStartPose_, side) >= kFootprintSettleFrames) {
         const Eigen::Vector3f& ankle =
             p.jointGlobalM[jointIndex(side == Side::Left ? Joint::LeftAnkle : Joint::RightAnkle)];
         const Eigen::Vector3f hipLine =
@@ -167,10 +179,17 @@ void SessionModel::indexPosesFrom(std::size_t first) {
         // The hip line points right, (cos h, sin h) for heading h counted from +Y.
         const float heading = std::atan2(hipLine.y(), hipLine.x());
         footprints_.push_back(Footprint{side, runs.back().startS, QVector3D(ankle.x(), ankle.y(), 0.0f), heading});
-        footprintPlaced_[s] = true;
+        at(footprintPlaced_, side) = true;
       }
     }
   }
+}
+
+void SessionModel::addFootprint(const gt::Footprint& f) {
+  const Eigen::Vector3d& at = f.positionM;
+  footprints_.push_back(Footprint{f.side, f.timeS,
+                                  QVector3D(static_cast<float>(at.x()), static_cast<float>(at.y()), 0.0f),
+                                  static_cast<float>(f.headingRad)});
 }
 
 void SessionModel::indexStrides() {
@@ -182,13 +201,10 @@ void SessionModel::indexStrides() {
 }
 
 void SessionModel::refreshLiveSummary() {
-  // The same summaries the offline analysis gives, from core, over the strides known so far.
+  // The same summaries the offline analysis gives, by core's own functions, over the strides
+  // known so far (until the live batches carry them: the streaming analyser's to give).
   result_.summary = summarise(result_.strides);
-  const SideSummary& l = at(result_.summary, Side::Left);
-  const SideSummary& r = at(result_.summary, Side::Right);
-  result_.symmetry.stepLengthPct = symmetryIndexPct(l.stepLengthM.mean, r.stepLengthM.mean);
-  result_.symmetry.swingTimePct = symmetryIndexPct(l.swingTimeS.mean, r.swingTimeS.mean);
-  result_.symmetry.stanceTimePct = symmetryIndexPct(l.stanceTimeS.mean, r.stanceTimeS.mean);
+  result_.symmetry = symmetryOf(result_.summary);
 }
 
 } // namespace gt::ui

@@ -28,7 +28,8 @@ struct Marker {
   QString label;
 };
 
-// Where a foot stood: the stance ankle on the ground, for the footprints of the 3D view.
+// Where a foot stood, for the footprints of the 3D view: core's footprint (AnalysisResult),
+// on the ground.
 struct Footprint {
   Side side = Side::Left;
   double timeS = 0.0;  // start of the stance
@@ -43,6 +44,7 @@ struct LiveAppend {
   std::vector<Stride> strides;
   std::optional<LimbLengths> limbs;
   std::vector<std::string> warnings;
+  std::vector<gt::Footprint> footprints; // core's, when the live analysis places them
 };
 
 class SessionModel : public QObject {
@@ -101,6 +103,7 @@ private:
   void indexPosesFrom(std::size_t first);
   void indexStrides();
   void refreshLiveSummary();
+  void addFootprint(const gt::Footprint& f);
 
   Mode mode_ = Mode::Empty;
   QString title_, sourcePath_;
@@ -112,6 +115,7 @@ private:
   std::array<bool, 2> inStance_{};
   std::array<std::size_t, 2> stanceStartPose_{};
   std::array<bool, 2> footprintPlaced_{};
+  bool coreFootprints_ = false; // live: the batches bring core's footprints
   std::vector<Footprint> footprints_;
   PatientDetails patient_;
   std::vector<Marker> markers_;

@@ -29,13 +29,8 @@ AnalysedInput analyseInput(const std::string& path) {
       if (!value->empty()) in.metadata[key] = *value;
     }
   }
+  // analyze() carries the reader's warnings (gaps, ignored columns) in the result, once.
   in.result = analyze(in.recording);
-  std::vector<std::string> warnings;
-  for (const std::string& w : in.recording.warnings) {
-    if (std::find(in.result.warnings.begin(), in.result.warnings.end(), w) == in.result.warnings.end())
-      warnings.push_back(w);
-  }
-  in.result.warnings.insert(in.result.warnings.begin(), warnings.begin(), warnings.end());
   return in;
 }
 

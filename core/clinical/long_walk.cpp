@@ -1,8 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/clinical/long_walk.h"
-#include "core/clinical/cycle.h"
-
-#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -10,18 +7,6 @@
 namespace gt::clinical {
 
 namespace {
-
-Eigen::Vector2d anklesMidpoint(const Pose& p) {
-  const Eigen::Vector3f m = 0.5f * (p.jointGlobalM[static_cast<std::size_t>(Joint::LeftAnkle)] +
-                                    p.jointGlobalM[static_cast<std::size_t>(Joint::RightAnkle)]);
-  return {m.x(), m.y()};
-}
-
-Eigen::Vector2d ankle(const Pose& p, Side side) {
-  const Joint j = side == Side::Left ? Joint::LeftAnkle : Joint::RightAnkle;
-  const Eigen::Vector3f a = p.jointGlobalM[static_cast<std::size_t>(j)];
-  return {a.x(), a.y()};
-}
 
 // Cumulative distance at `t`, linear between the path's points.
 double distanceAt(const std::vector<PathPoint>& path, double t) {
@@ -38,44 +23,7 @@ double distanceAt(const std::vector<PathPoint>& path, double t) {
 
 } // namespace
 
-std::vector<PathPoint> distanceOverTime(const AnalysisResult& r) {
-  std::vector<PathPoint> path;
-  if (r.poses.empty()) return path;
-  struct Footprint {
-    double timeS;
-    Side side;
-    Eigen::Vector2d at;
-  };
-  std::vector<Footprint> prints;
-  for (std::size_t k = 0; k < r.events.size(); ++k) {
-    const GaitEvent& fs = r.events[k];
-    if (fs.type != EventType::FootStrike) continue;
-    for (std::size_t m = k + 1; m < r.events.size(); ++m) {
-      const GaitEvent& e = r.events[m];
-      if (e.side != fs.side) continue;
-      if (e.type == EventType::ToeOff) {
-        if (const Pose* p = poseAt(r, 0.5 * (fs.timeS + e.timeS)))
-          prints.push_back({fs.timeS, fs.side, ankle(*p, fs.side)});
-      }
-      break;
-    }
-  }
-  std::sort(prints.begin(), prints.end(), [](const Footprint& a, const Footprint& b) { return a.timeS < b.timeS; });
-
-  const Pose* standing = poseAt(r, std::isfinite(r.standing.endS) ? r.standing.endS : r.t0S);
-  std::array<Eigen::Vector2d, 2> last{ankle(*standing, Side::Left), ankle(*standing, Side::Right)};
-  Eigen::Vector2d mid = anklesMidpoint(*standing);
-  double distance = 0.0;
-  path.push_back({prints.empty() ? r.standing.endS : prints.front().timeS, 0.0});
-  for (const Footprint& f : prints) {
-    at(last, f.side) = f.at;
-    const Eigen::Vector2d next = 0.5 * (last[0] + last[1]);
-    distance += (next - mid).norm();
-    mid = next;
-    path.push_back({f.timeS, distance});
-  }
-  return path;
-}
+std::vector<PathPoint> distanceOverTime(const AnalysisResult& r) { return footprintPath(r.footprints); }
 
 std::optional<LongWalk> longWalk(const AnalysisResult& r, double minDurationS) {
   double first = kNaN, lastFs = kNaN;

@@ -3,6 +3,7 @@
 // minute (fatigue shows as a falling distance per minute) and the mean speed.
 #pragma once
 
+#include "core/gait/footprints.h"
 #include "core/gait/result.h"
 
 #include <optional>
@@ -11,12 +12,9 @@
 namespace gt::clinical {
 
 // Cumulative distance along the path of docs/definitions.md (midpoints of the latest left and
-// right footprints, from the standing feet), against the time each footprint was set down. A
-// footprint is the ankle's horizontal position at the middle of its stance.
-struct PathPoint {
-  double timeS = 0.0;
-  double distanceM = 0.0;
-};
+// right footprints, from the standing feet), against the time each footprint was set down: the
+// analysis's own footprints (AnalysisResult::footprints), not placed again here.
+using gt::PathPoint;
 std::vector<PathPoint> distanceOverTime(const AnalysisResult& result);
 
 inline constexpr double kLongWalkMinS = 300.0; // shorter walks get no long-walk section

@@ -1,6 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/gait/footprints.h"
 #include "core/gait/lengths.h"
+#include "core/gait/math.h"
+#include "core/gait/strides.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
 namespace gt {
 
@@ -45,6 +51,39 @@ PerSide<std::vector<Eigen::Vector3d>> placeFootprints(const PerSide<LegTrack>& l
     latest[it.side] = j;
   }
   return footprints;
+}
+
+std::vector<Footprint> footprintsInTimeOrder(const PerSide<std::vector<Stance>>& stances,
+                                             const PerSide<std::vector<Eigen::Vector3d>>& footprints,
+                                             const std::vector<double>& timeS, const std::vector<double>& heading) {
+  std::vector<Footprint> out;
+  if (timeS.empty()) return out;
+  const auto at = [&](Side side, std::size_t j) {
+    const double pos = stances[side][j].footStrikePos;
+    const auto k = static_cast<std::size_t>(std::clamp(std::round(pos), 0.0, static_cast<double>(timeS.size() - 1)));
+    return Footprint{side, timeAtPosition(timeS, pos), footprints[side][j], heading[k]};
+  };
+  for (Side side : kBothSides) {
+    if (!stances[side].empty()) out.push_back(at(side, 0));
+  }
+  for (const StrikeRef& it : strikesInTimeOrder(stances)) out.push_back(at(it.side, it.j));
+  return out;
+}
+
+std::vector<PathPoint> footprintPath(const std::vector<Footprint>& prints) {
+  std::vector<PathPoint> path;
+  PerSide<std::optional<Eigen::Vector3d>> last;
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  double distanceM = 0.0;
+  for (const Footprint& f : prints) {
+    last[f.side] = f.positionM;
+    if (!last.left() || !last.right()) continue; // the path starts between the two standing feet
+    const Eigen::Vector3d next = 0.5 * (*last.left() + *last.right());
+    if (!path.empty()) distanceM += horizontal(next - mid).norm();
+    mid = next;
+    path.push_back(PathPoint{f.timeS, distanceM});
+  }
+  return path;
 }
 
 } // namespace gt

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/gait/legs.h"
+#include "core/gait/result.h"
 #include "core/gait/skeleton.h"
 #include "core/gait/spatial.h"
 
@@ -21,5 +22,21 @@ PerSide<std::vector<Eigen::Vector3d>> placeFootprints(const PerSide<LegTrack>& l
                                                       const std::vector<double>& walkingHeadingRad,
                                                       std::size_t standingEndFrame, const BodyDimensions& body,
                                                       const SpatialParams& params);
+
+// The footprints as the analysis reports them (AnalysisResult::footprints): both standing
+// footprints first, then each later stance's in the order of the foot strikes, with the time
+// and walking direction of its foot strike.
+std::vector<Footprint> footprintsInTimeOrder(const PerSide<std::vector<Stance>>& stances,
+                                             const PerSide<std::vector<Eigen::Vector3d>>& footprints,
+                                             const std::vector<double>& timeS,
+                                             const std::vector<double>& walkingHeadingRad);
+
+// The path of docs/definitions.md: the midpoint between the latest left and right footprints,
+// from the two standing footprints on, its cumulative horizontal length after each footprint.
+struct PathPoint {
+  double timeS = kNaN;
+  double distanceM = 0.0;
+};
+std::vector<PathPoint> footprintPath(const std::vector<Footprint>& footprintsInTimeOrder);
 
 } // namespace gt

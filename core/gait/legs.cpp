@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/gait/legs.h"
+#include "core/gait/math.h"
 #include "core/gait/standing_window.h"
 
 #include <algorithm>
@@ -7,11 +8,7 @@
 
 namespace gt {
 
-namespace {
-
-Eigen::Vector3d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.y(), 0.0}; }
-
-} // namespace
+namespace {} // namespace
 
 LegTrack trackLeg(std::vector<Stance> stances, const SegmentMotion& motion, std::size_t standingEndFrame,
                   const std::optional<Eigen::Vector3d>& known, double rate, const SpatialParams& sp) {

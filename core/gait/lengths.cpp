@@ -10,16 +10,6 @@ namespace gt {
 
 namespace {
 
-std::string fmt(double v, int precision) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
-Eigen::Vector3d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.y(), 0.0}; }
-
 // A segment's long axis between frames, interpolated.
 Eigen::Vector3d axisAt(const SegmentAngles& ang, Segment seg, double p, std::size_t n) {
   const double q = std::clamp(p, 0.0, static_cast<double>(n - 1));
@@ -132,8 +122,8 @@ LimbLengthEstimate estimateLimbLengths(const std::vector<LengthEquation>& sorted
             (static_cast<int>(sorted.size()) < sp.minStridesForEstimate
                  ? "too few strides (" + std::to_string(sorted.size()) + ") to estimate thigh and shank length"
                  : std::string("the thigh and shank length estimate is implausible")) +
-            ": population values (" + fmt(sp.populationThighM, 2) + " m, " + fmt(sp.populationShankM, 2) +
-            " m) are used and step length and width are provisional");
+            ": population values (" + fixedDecimals(sp.populationThighM, 2) + " m, " +
+            fixedDecimals(sp.populationShankM, 2) + " m) are used and step length and width are provisional");
       }
     }
   }

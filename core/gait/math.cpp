@@ -6,8 +6,17 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <sstream>
 
 namespace gt {
+
+std::string fixedDecimals(double v, int decimals) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(decimals);
+  s << v;
+  return s.str();
+}
 
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad) {
   const double angle = rotVecRad.norm();

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace gt {
@@ -24,6 +25,12 @@ inline double wrapAngleRad(double a) {
   if (a < -kPi && a > -3.0 * kPi) return a + 2.0 * kPi;
   return std::remainder(a, 2.0 * kPi);
 }
+
+// The horizontal part of a global-frame vector (Z up).
+inline Eigen::Vector3d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.y(), 0.0}; }
+
+// `v` with `decimals` digits after the point, for warnings ("a gap of 0.25 s").
+std::string fixedDecimals(double v, int decimals);
 
 // Rotation vector (axis times angle, rad) to quaternion, exact for any angle.
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad);

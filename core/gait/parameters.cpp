@@ -9,8 +9,6 @@ namespace gt {
 
 namespace {
 
-Eigen::Vector3d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.y(), 0.0}; }
-
 // Every stride's integration needs some drift removed (a tilt error of 1 deg alone leaves
 // 0.17 m/s^2); how much depends on the sensors and the subject. A stride is flagged when its
 // correction stands out from its own leg's strides, and never below the absolute floor.
@@ -176,20 +174,6 @@ double cadenceStepsMin(const std::vector<Stride>& strides) {
 } // namespace
 
 // Midpoints of the latest left and right footprints, after each new footprint: the path walked.
-double footprintPathM(const PerSide<std::vector<Stance>>& stances,
-                      const PerSide<std::vector<Eigen::Vector3d>>& footprints) {
-  PerSide<Eigen::Vector3d> last{{footprints.left()[0], footprints.right()[0]}};
-  Eigen::Vector3d mid = 0.5 * (last.left() + last.right());
-  double distance = 0.0;
-  for (const StrikeRef& it : strikesInTimeOrder(stances)) {
-    last[it.side] = footprints[it.side][it.j];
-    const Eigen::Vector3d next = 0.5 * (last.left() + last.right());
-    distance += horizontal(next - mid).norm();
-    mid = next;
-  }
-  return distance;
-}
-
 std::vector<Stride> strideParameters(const StrideInput& in, const SubjectInfo& subject, const SpatialParams& sp) {
   const std::size_t n = in.timeS.size();
   std::vector<std::size_t> saturated; // all sensors' saturated frames, sorted
@@ -266,11 +250,7 @@ GaitSummary summariseGait(const std::vector<Stride>& strides, const std::vector<
                           const std::vector<Interval>& walkingBouts, double distanceM) {
   GaitSummary out;
   out.summary = summarise(strides);
-  const SideSummary& L = out.summary[0];
-  const SideSummary& R = out.summary[1];
-  out.symmetry.stepLengthPct = symmetryIndexPct(L.stepLengthM.mean, R.stepLengthM.mean);
-  out.symmetry.swingTimePct = symmetryIndexPct(L.swingTimeS.mean, R.swingTimeS.mean);
-  out.symmetry.stanceTimePct = symmetryIndexPct(L.stanceTimeS.mean, R.stanceTimeS.mean);
+  out.symmetry = symmetryOf(out.summary);
   out.distanceM = distanceM;
   const double walkingTime = walkingTimeS(events, walkingBouts);
   out.walkingSpeedMS = walkingTime > 0.0 ? out.distanceM / walkingTime : kNaN;

@@ -47,13 +47,10 @@ inline constexpr std::uint32_t kExcludedFromSummary =
 struct GaitSummary {
   std::array<SideSummary, 2> summary{}; // by Side
   Symmetry symmetry;
-  double distanceM = kNaN;       // as given (footprintPathM or the feet's integrated paths)
+  double distanceM = kNaN;       // as given (footprintPath or the feet's integrated paths)
   double walkingSpeedMS = kNaN;  // distance over the time from each bout's first to last foot strike
   double cadenceStepsMin = kNaN; // two steps per mean stride cycle of the summarised strides
 };
-// The path of the midpoint between the latest left and right footprints, after each new one.
-double footprintPathM(const PerSide<std::vector<Stance>>& stances,
-                      const PerSide<std::vector<Eigen::Vector3d>>& footprints);
 GaitSummary summariseGait(const std::vector<Stride>& strides, const std::vector<GaitEvent>& events,
                           const std::vector<Interval>& walkingBouts, double distanceM);
 

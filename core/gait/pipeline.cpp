@@ -19,14 +19,6 @@ namespace gt {
 
 namespace {
 
-std::string fmt(double v, int precision = 1) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
 void report(ProgressSink* sink, double fraction, std::string_view stage) {
   if (sink && !sink->progress(fraction, stage)) throw AnalysisCancelled{};
 }
@@ -224,6 +216,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   const BodyDimensions body{result.limbs.thighM, result.limbs.shankM, hip.widthM};
   const PerSide<std::vector<Eigen::Vector3d>> footprints =
       placeFootprints(legs, angles, f.walkingHeadingRad(), c.o.standEnd, body, sp);
+  result.footprints = footprintsInTimeOrder(stancesOf(legs), footprints, f.timeS(), f.walkingHeadingRad());
   result.strides = strideParameters(StrideInput{legs, footprints, refs, equations, lengths, angles, f.timeS(),
                                                 result.turns, c.o.gapBefore, *c.faults, rate},
                                     params.subject, sp);
@@ -232,8 +225,10 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.standingKneeFlexionDeg = standingKneeRad * kDegPerRad;
   result.standingKneeSource = kneeEntered ? ValueSource::Entered : ValueSource::Population;
   result.poses = skeletonOverTime(sk, angles, legs, footprints, body, standingKneeRad);
+  const std::vector<PathPoint> path =
+      sp.distanceFromFootPaths ? std::vector<PathPoint>{} : footprintPath(result.footprints);
   const double distanceM =
-      sp.distanceFromFootPaths ? feetPathM(legs, rate) : footprintPathM(stancesOf(legs), footprints);
+      sp.distanceFromFootPaths ? feetPathM(legs, rate) : (path.empty() ? 0.0 : path.back().distanceM);
   const GaitSummary summary = summariseGait(result.strides, result.events, result.walkingBouts, distanceM);
   result.summary = summary.summary;
   result.symmetry = summary.symmetry;
@@ -241,7 +236,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.walkingSpeedMS = summary.walkingSpeedMS;
   result.cadenceStepsMin = summary.cadenceStepsMin;
   if (hip.source != ValueSource::Entered && !result.strides.empty())
-    result.warnings.push_back("step width uses a population hip width of " + fmt(hip.widthM, 2) +
+    result.warnings.push_back("step width uses a population hip width of " + fixedDecimals(hip.widthM, 2) +
                               " m: enter the patient's hip width for a measured value");
 }
 
@@ -254,7 +249,7 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& from) 
 AnalysisResult analyze(const Recording& rec, const PipelineParams& params, ProgressSink* progress) {
   if (rec.frames.empty()) throw AnalysisError{"the recording holds no samples"};
   if (!(rec.rateHz >= 50.0 && rec.rateHz <= 1000.0))
-    throw AnalysisError{"sampling rate " + fmt(rec.rateHz) + " Hz is outside 50-1000 Hz"};
+    throw AnalysisError{"sampling rate " + fixedDecimals(rec.rateHz, 1) + " Hz is outside 50-1000 Hz"};
   const double rate = rec.rateHz;
   AnalysisResult result;
   result.rateHz = rate;

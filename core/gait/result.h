@@ -91,6 +91,8 @@ struct Symmetry {
   double stanceTimePct = kNaN;
 };
 double symmetryIndexPct(double left, double right);
+// Step length, swing and stance time symmetry of the two sides' means (summary by Side).
+Symmetry symmetryOf(const std::array<SideSummary, 2>& summary);
 
 enum class ValueSource : int { Estimated = 0, Entered = 1, Population = 2, Provisional = 3 };
 std::string_view valueSourceName(ValueSource s); // estimated, entered, population, provisional
@@ -148,6 +150,16 @@ struct Interval {
   double endS = kNaN;
 };
 
+// Where a foot stood during one stance, as the analysis placed it (stage 9a, Sec. 5.3.1): the
+// stride and step lengths, the distance and the skeleton's anchoring all come from these, so
+// every view and report reads them here rather than placing its own.
+struct Footprint {
+  Side side = Side::Left;
+  double timeS = kNaN; // the foot strike that began the stance (the first frame for the standing stance)
+  Eigen::Vector3d positionM = Eigen::Vector3d::Zero(); // ankle joint centre, global frame, over level ground
+  double headingRad = kNaN; // walking direction at that foot strike, counter-clockwise from +Y
+};
+
 // Values no sensor measures. The analysis says where each came from.
 struct SubjectInfo {
   double thighLengthM = kNaN; // entered lengths replace the estimate
@@ -176,6 +188,7 @@ struct AnalysisResult {
   double walkingSpeedMS = kNaN;
   double cadenceStepsMin = kNaN;
   std::vector<Turn> turns;
+  std::vector<Footprint> footprints; // both standing footprints first, then in foot-strike order
   std::vector<std::string> warnings;
   std::vector<Pose> poses; // one per analysed recording frame, in frame order
 };

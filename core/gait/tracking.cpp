@@ -12,14 +12,6 @@ namespace gt {
 
 namespace {
 
-std::string fmt(double v, int precision = 1) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
 Eigen::Vector3d vec(const Eigen::Vector3f& v) { return v.cast<double>(); }
 
 Eigen::Quaterniond refAt(const Oriented& o, Segment s, std::size_t k) { return o.sensorToRef[s][k].cast<double>(); }
@@ -188,7 +180,7 @@ Oriented frameTiming(const Recording& rec) {
     o.gapBefore[k] = step > 1;
   }
   if (o.timeS.back() - o.timeS.front() < 3.0)
-    throw AnalysisError{"the recording lasts " + fmt(o.timeS.back() - o.timeS.front()) +
+    throw AnalysisError{"the recording lasts " + fixedDecimals(o.timeS.back() - o.timeS.front(), 1) +
                         " s: at least a standing period and a few steps are needed"};
   return o;
 }
@@ -198,7 +190,7 @@ std::vector<std::string> gapWarnings(const Recording& rec) {
   if (gaps.empty()) return {};
   double missingS = 0.0;
   for (const Gap& g : gaps) missingS += static_cast<double>(g.missingCount) / rec.rateHz;
-  return {std::to_string(gaps.size()) + " gap(s) in the data, " + fmt(missingS, 2) +
+  return {std::to_string(gaps.size()) + " gap(s) in the data, " + fixedDecimals(missingS, 2) +
           " s missing in all: strides across a gap are flagged 'gap'"};
 }
 
@@ -208,8 +200,8 @@ std::vector<std::string> standingWarnings(const StandingCalibration& standing, c
             "initial attitude is a guess; record standing still for 5 s before walking"};
   }
   if (standing.durationS < params.minStandingS) {
-    return {"standing still lasted only " + fmt(standing.durationS) + " s at the start (at least " +
-            fmt(params.minStandingS) +
+    return {"standing still lasted only " + fixedDecimals(standing.durationS, 1) + " s at the start (at least " +
+            fixedDecimals(params.minStandingS, 1) +
             " s needed, 5 s recommended): gyroscope offsets "
             "and the initial attitude are less accurate"};
   }
@@ -280,7 +272,7 @@ AlignmentWindow chooseAlignmentWindow(const Oriented& o, const std::vector<Frame
     // No straight stretch long enough: take the first walking window anyway, and say so.
     const auto first = static_cast<std::size_t>(std::find(walking.begin(), walking.end(), true) - walking.begin());
     window = FrameRange{first, std::min(o.n, first + static_cast<std::size_t>(params.alignment.pcaWindowS * rate))};
-    out.warnings.push_back("no straight walk of " + fmt(params.alignment.pcaWindowS) +
+    out.warnings.push_back("no straight walk of " + fixedDecimals(params.alignment.pcaWindowS, 1) +
                            " s found: the forward direction comes from a stretch that turns and is less certain");
   }
   out.used = window ? *window : FrameRange{0, std::min<std::size_t>(o.n, 1)};

@@ -93,4 +93,14 @@ double symmetryIndexPct(double left, double right) {
   return 100.0 * std::abs(left - right) / mean;
 }
 
+Symmetry symmetryOf(const std::array<SideSummary, 2>& summary) {
+  const SideSummary& l = summary[0];
+  const SideSummary& r = summary[1];
+  Symmetry out;
+  out.stepLengthPct = symmetryIndexPct(l.stepLengthM.mean, r.stepLengthM.mean);
+  out.swingTimePct = symmetryIndexPct(l.swingTimeS.mean, r.swingTimeS.mean);
+  out.stanceTimePct = symmetryIndexPct(l.stanceTimeS.mean, r.stanceTimeS.mean);
+  return out;
+}
+
 } // namespace gt

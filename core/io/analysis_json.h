@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // An analysis as JSON (docs/formats.md): everything in gt::AnalysisResult but the poses, which go
-// to the kinematics CSV. The simulator's truth is written by the same writer and read back by
-// the accuracy benchmark: writing and reading give back exactly the same values.
+// to the kinematics CSV, and the footprints (the 3D view's and the long-walk figures', which the
+// app and the reports take from a fresh analysis, never from a stored one). The simulator's truth is written by the
+// same writer and read back by the accuracy benchmark: writing and reading give back exactly the same values.
 #pragma once
 
 #include "core/gait/result.h"

@@ -182,11 +182,7 @@ void fillTruth(const Walker& walker, AnalysisResult& r) {
     sum.kneePeakSwingDeg = describe(kneeSwing);
     sum.speedMS = describe(speed);
   }
-  const SideSummary& L = r.summary[0];
-  const SideSummary& R = r.summary[1];
-  r.symmetry.stepLengthPct = symmetryIndexPct(L.stepLengthM.mean, R.stepLengthM.mean);
-  r.symmetry.swingTimePct = symmetryIndexPct(L.swingTimeS.mean, R.swingTimeS.mean);
-  r.symmetry.stanceTimePct = symmetryIndexPct(L.stanceTimeS.mean, R.stanceTimeS.mean);
+  r.symmetry = symmetryOf(r.summary);
 
   // Distance: the polyline through the midpoints of the feet, from the standing feet on.
   std::array<Eigen::Vector2d, 2> feet = {walker.standingFeet()[0].heelM, walker.standingFeet()[1].heelM};

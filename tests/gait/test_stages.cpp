@@ -289,7 +289,13 @@ private slots:
     for (const StrikeRef& st : strikesInTimeOrder(stances))
       events.push_back(GaitEvent{st.side, EventType::FootStrike, st.position / kRate});
     const std::vector<Interval> bouts{Interval{0.5, 5.0}};
-    const GaitSummary g = summariseGait(strides, events, bouts, footprintPathM(stances, footprints));
+    const std::vector<double> timeS = gridTimes(500), heading(500, 0.0);
+    const std::vector<Footprint> prints = footprintsInTimeOrder(stances, footprints, timeS, heading);
+    // Both standing footprints, then the eight foot strikes in time order.
+    QCOMPARE(prints.size(), std::size_t(10));
+    QVERIFY(prints[2].side == Side::Left && std::abs(prints[2].timeS - 1.0) < kExact);
+    QVERIFY(prints[3].side == Side::Right && std::abs(prints[3].timeS - 1.5) < kExact);
+    const GaitSummary g = summariseGait(strides, events, bouts, footprintPath(prints).back().distanceM);
     // The midpoint of the latest pair goes from 0 to (4.8 + 4.2) / 2 = 4.5 m, straight ahead.
     QVERIFY(std::abs(g.distanceM - 4.5) < kExact);
     // From the first foot strike (1.0 s) to the last (4.5 s).

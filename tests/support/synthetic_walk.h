@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -165,10 +166,29 @@ inline AnalysisResult makeWalk(const SyntheticWalk& w) {
     r.poses.push_back(p);
   }
 
+  // Footprints: the standing feet, then each stance's ankle at mid-stance (the synthetic legs
+  // swing about a moving pelvis, so no instant of the stance holds the foot still).
+  const auto ankleAt = [&](double t, Side side) {
+    const auto k = std::clamp<std::int64_t>(static_cast<std::int64_t>(std::round(t * w.rateHz)), 0, frames - 1);
+    const Eigen::Vector3f a = r.poses[static_cast<std::size_t>(k)].jointGlobalM[side == Side::Left ? 4 : 5];
+    return Eigen::Vector3d(a.x(), a.y(), 0.08);
+  };
+  for (Side side : kBothSides) r.footprints.push_back(Footprint{side, 0.0, ankleAt(w.standingS, side), 0.0});
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    const GaitEvent& fs = r.events[k];
+    if (fs.type != EventType::FootStrike) continue;
+    for (std::size_t m = k + 1; m < r.events.size(); ++m) {
+      const GaitEvent& to = r.events[m];
+      if (to.side != fs.side) continue;
+      if (to.type == EventType::ToeOff)
+        r.footprints.push_back(
+            Footprint{fs.side, fs.timeS, ankleAt(0.5 * (fs.timeS + to.timeS), fs.side), headingRadAt(fs.timeS)});
+      break;
+    }
+  }
+
   r.summary = summarise(r.strides);
-  r.symmetry.stepLengthPct = symmetryIndexPct(r.summary[0].stepLengthM.mean, r.summary[1].stepLengthM.mean);
-  r.symmetry.swingTimePct = symmetryIndexPct(r.summary[0].swingTimeS.mean, r.summary[1].swingTimeS.mean);
-  r.symmetry.stanceTimePct = symmetryIndexPct(r.summary[0].stanceTimeS.mean, r.summary[1].stanceTimeS.mean);
+  r.symmetry = symmetryOf(r.summary);
   r.distanceM = w.speedMS * w.walkS;
   r.walkingSpeedMS = w.speedMS;
   r.cadenceStepsMin = 120.0 / w.cycleS;

@@ -42,6 +42,15 @@ AnalysisResult syntheticWalk(double seconds, double t0S = 0.0) {
     }
     r.poses.push_back(p);
   }
+  // Core's footprints, one per stance, deliberately 1 cm outside the poses' ankles: the model must
+  // show these, not place its own from the poses.
+  for (Side side : kBothSides) {
+    for (double start = side == Side::Right ? 0.5 : 0.0; start < seconds; start += 1.0) {
+      const double x = side == Side::Left ? -0.10 : 0.10;
+      r.footprints.push_back(
+          gt::Footprint{side, t0S + start, Eigen::Vector3d(x, 1.4 * std::floor(start + 0.5), 0.08), 0.25});
+    }
+  }
   for (double t = 0.0; t < seconds - 1.0; t += 0.5) {
     const Side side = std::fmod(t, 1.0) < 0.25 ? Side::Left : Side::Right;
     r.events.push_back(GaitEvent{side, EventType::FootStrike, t0S + t});
@@ -194,7 +203,7 @@ private slots:
     QCOMPARE(pc.timeS(), model.endS());
   }
 
-  void model_indexesStanceRunsFootprintsAndStrides() {
+  void model_indexesStanceRunsAndStrides_showsCoreFootprints() {
     SessionModel model;
     model.setAnalysis(syntheticWalk(10.0), "walk.csv", {});
     const auto& left = model.stanceIntervals()[index(Side::Left)];
@@ -204,13 +213,15 @@ private slots:
     QCOMPARE(left[3].startS, 3.0);
     QVERIFY(std::abs(left[3].endS - 3.59) < 1e-9);
     int leftPrints = 0;
-    for (const Footprint& f : model.footprints()) {
+    for (const gt::ui::Footprint& f : model.footprints()) {
       if (f.side != Side::Left) continue;
       ++leftPrints;
       QCOMPARE(f.groundM.z(), 0.0f);
-      QCOMPARE(f.groundM.x(), -0.09f);
+      QCOMPARE(f.groundM.x(), -0.10f); // core's, not the poses' ankle at -0.09 m
+      QCOMPARE(f.headingRad, 0.25f);
     }
     QCOMPARE(leftPrints, static_cast<int>(left.size()));
+    QCOMPARE(model.footprints().size(), model.result().footprints.size());
     QCOMPARE(model.strideAt(2.7), 5); // strides start every 0.5 s from 0
     QCOMPARE(model.strideAt(-1.0), -1);
     QCOMPARE(model.poseIndexAt(3.004), std::size_t(300));
