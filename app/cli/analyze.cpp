@@ -101,6 +101,14 @@ int runAnalyze(const Args& arguments) {
     }
     params.subject.*m.field = v;
   }
+  // Any field of the table (gaittracker-cli params), so that an analysis's provenance can be
+  // given back to repeat it.
+  while (takeOption(args, "--param", value)) {
+    const auto eq = value.find('=');
+    if (eq == std::string::npos) return usageError(kName, "--param takes NAME=VALUE, not '" + value + "'");
+    const std::string why = setParam(params, value.substr(0, eq), value.substr(eq + 1));
+    if (!why.empty()) return usageError(kName, "--param: " + why);
+  }
   for (const std::string& a : args) {
     if (a.rfind("--", 0) == 0) return usageError(kName, "unknown option or missing value: " + a);
   }
@@ -114,13 +122,8 @@ int runAnalyze(const Args& arguments) {
   try {
     // A session file or a recording CSV, by content.
     const Recording recording = io::session::loadRecordingAnyFormat(input);
-    AnalysisResult result = analyze(recording, params);
-    // What the reader found (gaps, ignored columns) belongs with the result, once.
-    std::vector<std::string> warnings;
-    for (const std::string& w : recording.warnings) {
-      if (std::find(result.warnings.begin(), result.warnings.end(), w) == result.warnings.end()) warnings.push_back(w);
-    }
-    result.warnings.insert(result.warnings.begin(), warnings.begin(), warnings.end());
+    // analyze() carries what the reader found (gaps, ignored columns) in the result, once.
+    const AnalysisResult result = analyze(recording, params);
 
     std::vector<std::string> outputs;
     const io::Provenance provenance{io::programVersion(), input, describeParams(params)};

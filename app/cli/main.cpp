@@ -13,8 +13,10 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"analyze",
        "REC.csv|SESSION [--json OUT.json] [--kinematics OUT.csv] [--thigh M] [--shank M] [--hip-width M] "
-       "[--standing-knee DEG]",
+       "[--standing-knee DEG] [--param NAME=VALUE]...",
        "gait parameters and the 3D skeleton of a four-sensor recording or session (docs/formats.md)", runAnalyze},
+      {"params", "[--tsv]", "every analysis parameter: name, unit, default and meaning (set them with analyze --param)",
+       runParams},
       {"decode", "--protocol kit|witmotion CAPTURE.bin --out OUT.csv [--rate HZ]",
        "raw link bytes to samples: a recording CSV (kit) or a single-sensor CSV (one WitMotion module), with frame "
        "statistics",

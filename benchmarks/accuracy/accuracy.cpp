@@ -39,27 +39,24 @@ namespace {
 // (to toggle one of the spatial stage's choices on the simulator and the real walks alike).
 PipelineParams gBase;
 
+// KEY is a SpatialParams member as written (leverArmRidge) or any field of the parameter table
+// (spatial.lever_arm_ridge, gaittracker-cli params).
 bool setSpatial(const std::string& kv) {
   const auto eq = kv.find('=');
   if (eq == std::string::npos) return false;
-  const std::string key = kv.substr(0, eq);
-  const double v = std::atof(kv.substr(eq + 1).c_str());
-  SpatialParams& sp = gBase.spatial;
-  if (key == "distanceFromFootPaths")
-    sp.distanceFromFootPaths = v != 0.0;
-  else if (key == "standingWindowBeforeStep")
-    sp.standingWindowBeforeStep = v != 0.0;
-  else if (key == "adaptiveFlatWindow")
-    sp.adaptiveFlatWindow = v != 0.0;
-  else if (key == "leverArmRidge")
-    sp.leverArmRidge = v;
-  else if (key == "flatBeginFraction")
-    sp.flatBeginFraction = v;
-  else if (key == "flatEndFraction")
-    sp.flatEndFraction = v;
-  else
-    return false;
-  return true;
+  std::string key = kv.substr(0, eq);
+  if (key.find('.') == std::string::npos) {
+    std::string snake = "spatial.";
+    for (char c : key) {
+      if (c >= 'A' && c <= 'Z') {
+        snake += '_';
+        c = static_cast<char>(c - 'A' + 'a');
+      }
+      snake += c;
+    }
+    key = snake;
+  }
+  return setParam(gBase, key, kv.substr(eq + 1)).empty();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -701,10 +698,11 @@ void runRealSpatial(const std::vector<std::filesystem::path>& dirs) {
 }
 
 int usage(const std::string& message) {
-  std::cerr << "accuracy: " << message
-            << "\nusage: accuracy [--quick] [--scenario NAME] [--ablation] [--real DIR]... [--no-real] [--real-only]\n "
-               "      [--real-variants] [--real-lever-arm]\n       [--spatial KEY=VALUE]... (distanceFromFootPaths, "
-               "standingWindowBeforeStep, adaptiveFlatWindow, leverArmRidge, flatBeginFraction, flatEndFraction)\n";
+  std::cerr
+      << "accuracy: " << message
+      << "\nusage: accuracy [--quick] [--scenario NAME] [--ablation] [--real DIR]... [--no-real] [--real-only]\n "
+         "      [--real-variants] [--real-lever-arm]\n       [--spatial KEY=VALUE]... (a SpatialParams member such as "
+         "leverArmRidge, or any parameter: gaittracker-cli params)\n";
   return 2;
 }
 

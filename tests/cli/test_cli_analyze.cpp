@@ -125,6 +125,72 @@ private slots:
     QCOMPARE(run({"analyze", input, "--kinematics", dir.path() + "/./rec.csv"}).exitCode, 2);
     QCOMPARE(gt::io::readFile(input.toStdString()), content);
   }
+
+  // Two processes, the same demo walk: byte-identical JSON and kinematics (issue 12: a saved
+  // analysis must be reproducible from its recording and provenance).
+  void sameInputTwice_givesIdenticalBytes() {
+    QTemporaryDir dir;
+    const QString demo = QStringLiteral(GT_SOURCE_DIR "/resources/demo/demo-normal.csv");
+    std::string json[2], kinematics[2];
+    for (int i = 0; i < 2; ++i) {
+      const QString j = dir.filePath(QString("a%1.json").arg(i)), k = dir.filePath(QString("a%1.csv").arg(i));
+      const Run r = run({"analyze", demo, "--json", j, "--kinematics", k});
+      QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+      json[i] = gt::io::readFile(j.toStdString());
+      kinematics[i] = gt::io::readFile(k.toStdString());
+    }
+    QVERIFY(json[0].find("\"strides\"") != std::string::npos);
+    QVERIFY(json[0] == json[1]);
+    QVERIFY(kinematics[0].size() > 100000);
+    QVERIFY(kinematics[0] == kinematics[1]);
+  }
+
+  // Any parameter can be set by name, and the provenance records it as given: giving the
+  // provenance back as --param repeats the analysis exactly.
+  void param_setsAnyFieldAndProvenanceRepeatsTheAnalysis() {
+    QTemporaryDir dir;
+    const QString demo = QStringLiteral(GT_SOURCE_DIR "/resources/demo/demo-normal.csv");
+    const QString first = dir.filePath("first.json"), again = dir.filePath("again.json"),
+                  plain = dir.filePath("plain.json");
+    const Run r = run({"analyze", demo, "--json", first, "--param", "spatial.ankle_height_m=0.09", "--param",
+                       "events.rule=aminian2002"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY(run({"analyze", demo, "--json", plain}).exitCode == 0);
+    gt::io::Provenance provenance;
+    gt::io::parseAnalysisJson(gt::io::readFile(first.toStdString()), "first.json", &provenance);
+    const auto has = [&](const std::string& name, const std::string& value) {
+      return std::find(provenance.parameters.begin(), provenance.parameters.end(), std::pair(name, value)) !=
+             provenance.parameters.end();
+    };
+    QVERIFY(has("spatial.ankle_height_m", "0.09"));
+    QVERIFY(has("events.rule", "aminian2002"));
+    QStringList args{"analyze", demo, "--json", again};
+    for (const auto& [name, value] : provenance.parameters)
+      args << "--param" << QString::fromStdString(name + "=" + value);
+    const Run repeat = run(args);
+    QVERIFY2(repeat.exitCode == 0, qPrintable(repeat.err));
+    QVERIFY(gt::io::readFile(first.toStdString()) == gt::io::readFile(again.toStdString()));
+    // The parameters reached the analysis: another event rule gives other events.
+    QVERIFY(gt::io::readFile(first.toStdString()) != gt::io::readFile(plain.toStdString()));
+
+    const Run bad = run({"analyze", demo, "--param", "spatial.ankle_height_m=tall"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("'tall' is not a value of spatial.ankle_height_m: it takes a number in m"),
+             qPrintable(bad.err));
+    QCOMPARE(run({"analyze", demo, "--param", "nosuch=1"}).exitCode, 2);
+  }
+
+  // The listing names every parameter with its unit and default.
+  void params_listsEveryFieldWithUnitAndDefault() {
+    const Run r = run({"params", "--tsv"});
+    QCOMPARE(r.exitCode, 0);
+    const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.front(), QStringLiteral("name\tunit\tdefault\tvalues\tdescription"));
+    QVERIFY(lines.contains(QStringLiteral("cleaning.low_pass_cutoff_hz\tHz\t12\t\tcut-off of the Butterworth "
+                                          "low-pass on the event signals")));
+    for (const QString& l : lines) QCOMPARE(l.count('\t'), 4);
+    QVERIFY(lines.size() > 80);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestCliAnalyze)
