@@ -17,6 +17,13 @@ target_include_directories(gt_io PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BI
 target_link_libraries(gt_io PUBLIC gt_gait PRIVATE gt_warnings)
 set_target_properties(gt_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The one SQLite wrapper of the session file and the session library (sqlite.h).
+find_package(SQLite3 REQUIRED)
+add_library(gt_sqlite STATIC sqlite.cpp)
+target_include_directories(gt_sqlite PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gt_sqlite PUBLIC SQLite::SQLite3 PRIVATE gt_warnings)
+set_target_properties(gt_sqlite PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # Protocol decoders and the session file are libraries of their own beside the formats.
 foreach(dir protocol session export library)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -9,5 +9,5 @@ add_library(gt_library STATIC
   archive.cpp
 )
 target_include_directories(gt_library PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gt_library PUBLIC gt_session gt_clinical gt_io PRIVATE SQLite::SQLite3 PkgConfig::SODIUM gt_warnings)
+target_link_libraries(gt_library PUBLIC gt_session gt_clinical gt_io PRIVATE gt_sqlite SQLite::SQLite3 PkgConfig::SODIUM gt_warnings)
 set_target_properties(gt_library PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,7 @@
 #include "core/io/analysis_json.h"
 #include "core/io/errors.h"
 #include "core/io/session/session.h"
+#include "core/io/sqlite.h"
 
 #include <sqlite3.h>
 
@@ -36,52 +37,9 @@ CREATE INDEX session_patient ON session(patient_id, date);
 PRAGMA user_version = 1;
 )sql";
 
-// A prepared statement that finalises itself; errors become LibraryError naming the index.
-class Stmt {
-public:
-  Stmt(sqlite3* db, const char* sql, const std::string& where) : db_(db), where_(where) {
-    if (sqlite3_prepare_v2(db, sql, -1, &st_, nullptr) != SQLITE_OK) fail();
-  }
-  ~Stmt() { sqlite3_finalize(st_); }
-  Stmt(const Stmt&) = delete;
-  Stmt& operator=(const Stmt&) = delete;
-  Stmt& text(int col, const std::string& s) {
-    sqlite3_bind_text(st_, col, s.c_str(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
-    return *this;
-  }
-  Stmt& integer(int col, std::int64_t v) {
-    sqlite3_bind_int64(st_, col, v);
-    return *this;
-  }
-  Stmt& real(int col, double v) {
-    if (std::isfinite(v)) {
-      sqlite3_bind_double(st_, col, v);
-    } else {
-      sqlite3_bind_null(st_, col);
-    }
-    return *this;
-  }
-  bool row() {
-    const int rc = sqlite3_step(st_);
-    if (rc == SQLITE_ROW) return true;
-    if (rc != SQLITE_DONE) fail();
-    return false;
-  }
-  std::string text(int col) const {
-    const unsigned char* t = sqlite3_column_text(st_, col);
-    return t ? reinterpret_cast<const char*>(t) : "";
-  }
-  std::int64_t integer(int col) const { return sqlite3_column_int64(st_, col); }
-  double real(int col) const {
-    return sqlite3_column_type(st_, col) == SQLITE_NULL ? std::nan("") : sqlite3_column_double(st_, col);
-  }
+using Stmt = sqlite::Statement;
 
-private:
-  [[noreturn]] void fail() const { throw LibraryError("library index " + where_ + ": " + sqlite3_errmsg(db_)); }
-  sqlite3* db_;
-  std::string where_;
-  sqlite3_stmt* st_ = nullptr;
-};
+[[noreturn]] void raiseLibraryError(const std::string& message) { throw LibraryError(message); }
 
 std::string lowered(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -141,24 +99,16 @@ Library::Library(const std::string& folder) : folder_(folder) {
   refresh();
 }
 
-Library::~Library() { sqlite3_close(db_); }
+Library::~Library() = default;
 
 std::string Library::indexPath() const { return folder_ + "/" + kIndexName; }
 
-void Library::exec(const char* sql) const {
-  char* message = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
-    const std::string why = message ? message : "error";
-    sqlite3_free(message);
-    throw LibraryError("library index " + indexPath() + ": " + why);
-  }
-}
+void Library::exec(const char* sql) const { db_->exec(sql); }
 
 void Library::openIndex(bool fresh) {
   const std::string path = indexPath();
   if (fresh) {
-    sqlite3_close(db_);
-    db_ = nullptr;
+    db_.reset();
     ::unlink(path.c_str());
     ::unlink((path + "-journal").c_str());
   }
@@ -172,18 +122,19 @@ void Library::openIndex(bool fresh) {
   } else if (errno != EEXIST) {
     throw LibraryError("library index " + path + ": " + std::strerror(errno));
   }
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-    if (fresh) throw LibraryError("library index " + path + ": " + sqlite3_errmsg(db_));
+  try {
+    db_ = std::make_unique<sqlite::Database>(
+        path, sqlite::OpenOptions{SQLITE_OPEN_READWRITE, 2000, "library index " + path, raiseLibraryError});
+  } catch (const LibraryError&) {
+    if (fresh) throw;
     openIndex(true);
     return;
   }
-  sqlite3_busy_timeout(db_, 2000);
   int version = -1;
-  {
-    sqlite3_stmt* st = nullptr;
-    if (sqlite3_prepare_v2(db_, "PRAGMA user_version", -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
-      version = sqlite3_column_int(st, 0);
-    sqlite3_finalize(st);
+  try {
+    version = db_->userVersion();
+  } catch (const LibraryError&) {
+    version = -1; // not a database, or damaged: made anew below
   }
   if (version == kIndexVersion) return;
   // Empty (new), unreadable, damaged or from another version: the files have it all.
@@ -237,8 +188,7 @@ void Library::index(const std::string& file, std::int64_t size, std::int64_t mti
       const gt::AnalysisResult r = parseAnalysisJson(*c.analysisJson, path + " (cached analysis)");
       for (const clinical::StrideQuantity& q : clinical::strideQuantities()) {
         for (gt::Side side : gt::kBothSides)
-          values.push_back({std::string(q.key), std::string(gt::sideName(side)),
-                            r.summary[static_cast<std::size_t>(gt::index(side))].*q.summary});
+          values.push_back({std::string(q.key), std::string(gt::sideName(side)), gt::at(r.summary, side).*q.summary});
       }
       const std::pair<const char*, double> scalars[] = {{"walking_speed_m_s", r.walkingSpeedMS},
                                                         {"cadence_steps_min", r.cadenceStepsMin},
@@ -250,11 +200,9 @@ void Library::index(const std::string& file, std::int64_t size, std::int64_t mti
   }
   exec("BEGIN IMMEDIATE");
   try {
-    Stmt(db_, "DELETE FROM value WHERE file = ?", indexPath()).text(1, file).row();
-    Stmt(db_,
-         "INSERT OR REPLACE INTO session(file, size, mtime_ns, patient_id, patient_name, date, clinician, notes, "
-         "title, tags, kit_id, analysed, interrupted) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-         indexPath())
+    Stmt(*db_, "DELETE FROM value WHERE file = ?").text(1, file).row();
+    Stmt(*db_, "INSERT OR REPLACE INTO session(file, size, mtime_ns, patient_id, patient_name, date, clinician, notes, "
+               "title, tags, kit_id, analysed, interrupted) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
         .text(1, file)
         .integer(2, size)
         .integer(3, mtimeNs)
@@ -270,7 +218,7 @@ void Library::index(const std::string& file, std::int64_t size, std::int64_t mti
         .integer(13, c.interrupted ? 1 : 0)
         .row();
     for (const Value& v : values) {
-      Stmt(db_, "INSERT INTO value(file, key, side, mean, sd, n) VALUES(?, ?, ?, ?, ?, ?)", indexPath())
+      Stmt(*db_, "INSERT INTO value(file, key, side, mean, sd, n) VALUES(?, ?, ?, ?, ?, ?)")
           .text(1, file)
           .text(2, v.key)
           .text(3, v.side)
@@ -281,21 +229,21 @@ void Library::index(const std::string& file, std::int64_t size, std::int64_t mti
     }
     exec("COMMIT");
   } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    db_->rollbackQuietly();
     throw;
   }
 }
 
 void Library::unindex(const std::string& file) {
-  Stmt(db_, "DELETE FROM value WHERE file = ?", indexPath()).text(1, file).row();
-  Stmt(db_, "DELETE FROM session WHERE file = ?", indexPath()).text(1, file).row();
+  Stmt(*db_, "DELETE FROM value WHERE file = ?").text(1, file).row();
+  Stmt(*db_, "DELETE FROM session WHERE file = ?").text(1, file).row();
 }
 
 Library::Refresh Library::refresh() {
   Refresh out;
   std::map<std::string, FileStamp> indexed;
   {
-    Stmt st(db_, "SELECT file, size, mtime_ns FROM session", indexPath());
+    Stmt st(*db_, "SELECT file, size, mtime_ns FROM session");
     while (st.row()) indexed[st.text(0)] = FileStamp{st.integer(1), st.integer(2)};
   }
   std::set<std::string> present;
@@ -331,13 +279,12 @@ Library::Refresh Library::refresh() {
 }
 
 std::vector<SessionEntry> Library::search(const Query& q) const {
-  Stmt st(db_,
+  Stmt st(*db_,
           "SELECT file, patient_id, patient_name, date, clinician, notes, title, tags, kit_id, analysed, interrupted "
           "FROM session WHERE (?1 = '' OR lower(patient_id) LIKE ?2 ESCAPE '\\' OR lower(patient_name) LIKE ?2 "
           "ESCAPE '\\') AND (?3 = '' OR date >= ?3) AND (?4 = '' OR substr(date, 1, length(?4)) <= ?4) AND "
           "(?5 = '' OR lower(notes || ' ' || title || ' ' || tags) LIKE ?6 ESCAPE '\\') AND "
-          "(?7 = '' OR ',' || tags || ',' LIKE '%,' || ?7 || ',%') ORDER BY patient_id, date, file",
-          indexPath());
+          "(?7 = '' OR ',' || tags || ',' LIKE '%,' || ?7 || ',%') ORDER BY patient_id, date, file");
   st.text(1, q.patient).text(2, containsPattern(q.patient)).text(3, q.fromDate).text(4, q.toDate);
   st.text(5, q.text).text(6, containsPattern(q.text)).text(7, q.tag);
   std::vector<SessionEntry> out;
@@ -437,10 +384,8 @@ void Library::restoreFromTrash(const std::string& trashedName) {
 
 std::vector<TrendPoint> Library::trend(const std::string& patientId, const std::string& key,
                                        const std::string& side) const {
-  Stmt st(db_,
-          "SELECT s.date, s.file, v.mean, v.sd, v.n FROM value v JOIN session s ON s.file = v.file WHERE "
-          "s.patient_id = ? AND v.key = ? AND v.side = ? AND v.mean IS NOT NULL ORDER BY s.date, s.file",
-          indexPath());
+  Stmt st(*db_, "SELECT s.date, s.file, v.mean, v.sd, v.n FROM value v JOIN session s ON s.file = v.file WHERE "
+                "s.patient_id = ? AND v.key = ? AND v.side = ? AND v.mean IS NOT NULL ORDER BY s.date, s.file");
   st.text(1, patientId).text(2, key).text(3, side);
   std::vector<TrendPoint> out;
   while (st.row()) {

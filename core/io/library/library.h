@@ -7,12 +7,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-struct sqlite3;
+namespace gt::io::sqlite {
+class Database;
+}
 
 namespace gt::io::library {
 
@@ -103,7 +106,7 @@ private:
   void exec(const char* sql) const;
 
   std::string folder_;
-  sqlite3* db_ = nullptr;
+  std::unique_ptr<sqlite::Database> db_;
   bool rebuilt_ = false;
 };
 

@@ -18,8 +18,10 @@
 #include <string>
 #include <vector>
 
-struct sqlite3;
-struct sqlite3_stmt;
+namespace gt::io::sqlite {
+class Database;
+class Statement;
+} // namespace gt::io::sqlite
 
 namespace gt::io::session {
 
@@ -110,18 +112,19 @@ public:
   std::int64_t committedSamples() const { return committedSamples_; }
 
 private:
-  Recorder() = default;
+  Recorder();
   static std::unique_ptr<Recorder> createOn(const std::string& path, const SessionInfo& info,
                                             const RecorderOptions& options);
   void begin();
   [[noreturn]] void fail(const std::string& what, int rc);
-  void step(sqlite3_stmt* st, const char* what);
+  void step(sqlite::Statement& st, const char* what);
+  std::unique_ptr<sqlite::Statement> prepare(const char* sql);
   void noteIndex(int stream, std::int64_t index);
 
-  sqlite3* db_ = nullptr;
-  sqlite3_stmt* insertSample_ = nullptr;
-  sqlite3_stmt* insertEvent_ = nullptr;
-  sqlite3_stmt* insertMarker_ = nullptr;
+  std::unique_ptr<sqlite::Database> db_; // declared before its statements: destroyed after them
+  std::unique_ptr<sqlite::Statement> insertSample_;
+  std::unique_ptr<sqlite::Statement> insertEvent_;
+  std::unique_ptr<sqlite::Statement> insertMarker_;
   std::string path_;
   int lockFd_ = -1;
   bool inTransaction_ = false;
