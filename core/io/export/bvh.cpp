@@ -44,8 +44,7 @@ Eigen::Vector3d joint(const gt::Pose& p, gt::Joint j) {
 }
 
 Eigen::Matrix3d segment(const gt::Pose& p, gt::Segment s) {
-  return toBvhFrame(p.segmentFromStanding[static_cast<std::size_t>(gt::index(s))].cast<double>().normalized())
-      .toRotationMatrix();
+  return toBvhFrame(gt::at(p.segmentFromStanding, s).cast<double>().normalized()).toRotationMatrix();
 }
 
 // The pelvis frame: X along the hip bar (right hip to left hip), Z horizontal forward.

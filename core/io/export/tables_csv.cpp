@@ -222,7 +222,7 @@ void writeSummaryCsv(const gt::AnalysisResult& r, std::ostream& out) {
   for (const StrideQuantity& q : strideQuantities()) {
     text += q.key;
     for (gt::Side side : gt::kBothSides) {
-      const gt::Stat& st = r.summary[static_cast<std::size_t>(gt::index(side))].*q.summary;
+      const gt::Stat& st = gt::at(r.summary, side).*q.summary;
       for (double v : {st.mean, st.sd, st.cv}) {
         text += ',';
         appendValue(text, v);
@@ -283,7 +283,7 @@ void parseSummaryCsv(std::string_view text, std::string_view file, gt::AnalysisR
     seen[k] = true;
     for (gt::Side side : gt::kBothSides) {
       const std::size_t base = side == gt::Side::Left ? 1 : 5;
-      gt::Stat& st = into.summary[static_cast<std::size_t>(gt::index(side))].*q->summary;
+      gt::Stat& st = gt::at(into.summary, side).*q->summary;
       st.mean = t.number(row, base, kSummaryColumns[base]);
       st.sd = t.number(row, base + 1, kSummaryColumns[base + 1]);
       st.cv = t.number(row, base + 2, kSummaryColumns[base + 2]);
@@ -306,8 +306,7 @@ void writeCycleCurvesCsv(const gt::AnalysisResult& r, std::ostream& out) {
   const auto cycles = cycleSummary(r);
   std::string line = "# strides:";
   for (gt::Side side : gt::kBothSides) {
-    line += " " + std::string(gt::sideName(side)) + " " +
-            std::to_string(cycles[static_cast<std::size_t>(gt::index(side))].angles[0].strides);
+    line += " " + std::string(gt::sideName(side)) + " " + std::to_string(gt::at(cycles, side).angles[0].strides);
   }
   line += "\ncycle_percent";
   for (gt::Side side : gt::kBothSides) {
@@ -321,7 +320,7 @@ void writeCycleCurvesCsv(const gt::AnalysisResult& r, std::ostream& out) {
     line = std::to_string(k);
     for (gt::Side side : gt::kBothSides) {
       for (CycleAngle a : kAllCycleAngles) {
-        const CycleBand& band = cycles[static_cast<std::size_t>(gt::index(side))].angles[static_cast<std::size_t>(a)];
+        const CycleBand& band = gt::at(cycles, side).angles[static_cast<std::size_t>(a)];
         for (const CycleCurve* c : {&band.mean, &band.sd}) {
           line += ',';
           if (band.strides > 0) appendValue(line, (*c)[static_cast<std::size_t>(k)]);
