@@ -187,12 +187,13 @@ private slots:
     }
   }
 
-  // Hemiplegic gait: the target is >= 98 % of strides and no false ones; measured 54 of
-  // 63 (the affected leg's strides in the turns are missed), so the guard sits just below that.
-  void hemiplegic_findsMostStrides_noFalseStrides() {
+  // Hemiplegic gait against the gait-events target: at least 99 % of the true strides found and
+  // no false ones (measured 63 of 63 on main at 7b10ac1; the guard sat at 80 % when 54 were found).
+  void hemiplegic_findsAtLeast99PercentOfStrides_noFalseStrides() {
     const Run r = runScenario(sim::scenario("hemiplegic-corridor"), 2);
     logFigures("hemiplegic", r.cmp);
-    QVERIFY(r.cmp.matchedStrides >= r.cmp.truthStrides * 80 / 100);
+    QVERIFY2(100 * r.cmp.matchedStrides >= 99 * r.cmp.truthStrides,
+             qPrintable(QString("%1 of %2 strides").arg(r.cmp.matchedStrides).arg(r.cmp.truthStrides)));
     QCOMPARE(r.cmp.estimateStrides, r.cmp.matchedStrides);
     // Each foot strike where the foot lands, not at a later trough of the loading response.
     QVERIFY(r.cmp.footStrike.medianAbsS() < 0.030);

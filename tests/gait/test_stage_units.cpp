@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Direct tests of stages that only the end-to-end tests reached before (issue 12 item 7): the
+// standing detector, the knee-hinge heading correction, the walking heading track and the
+// adaptive flat windows, each on an input whose answer is known by construction.
+#include "core/gait/alignment.h"
+#include "core/gait/cleaning.h"
+#include "core/gait/math.h"
+#include "core/gait/spatial.h"
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace gt;
+
+namespace {
+
+constexpr double kRate = 100.0;
+
+// Four sensors: still with a gyroscope offset (and a small zero-mean wobble, well under the
+// stillness thresholds) for `stillS`, then a walking-like swing of 2 rad/s.
+Recording standThenWalk(double stillS, double walkS, const Eigen::Vector3f& gyrOffsetRadS) {
+  Recording rec;
+  rec.rateHz = kRate;
+  const auto still = static_cast<std::size_t>(stillS * kRate), n = still + static_cast<std::size_t>(walkS * kRate);
+  for (std::size_t k = 0; k < n; ++k) {
+    Frame f;
+    f.index = static_cast<std::int64_t>(k);
+    const auto t = static_cast<float>(static_cast<double>(k) / kRate);
+    for (Segment seg : kAllSegments) {
+      ImuSample& s = f.imuOf(seg);
+      if (k < still) {
+        const float wobble = 0.002f * std::sin(2.0f * 3.14159265f * 3.0f * t);
+        s.gyrSensorRadS = gyrOffsetRadS + Eigen::Vector3f(wobble, -wobble, wobble);
+        s.accSensorMs2 = Eigen::Vector3f(0.0f, 0.0f, 9.81f) + Eigen::Vector3f(wobble, wobble, -wobble);
+      } else {
+        const float swing = 2.0f * std::sin(2.0f * 3.14159265f * t);
+        s.gyrSensorRadS = gyrOffsetRadS + Eigen::Vector3f(swing, 0.1f * swing, 0.0f);
+        s.accSensorMs2 = Eigen::Vector3f(0.0f, 3.0f * swing, 9.81f);
+      }
+    }
+    rec.frames.push_back(f);
+  }
+  return rec;
+}
+
+} // namespace
+
+class TestStageUnits : public QObject {
+  Q_OBJECT
+private slots:
+  void standing_foundAtTheStart_offsetIsTheStillMean() {
+    const Eigen::Vector3f offset(0.01f, -0.02f, 0.005f);
+    const CleaningParams params;
+    const StandingCalibration c = detectStanding(standThenWalk(4.0, 3.0, offset), params);
+    QVERIFY(c.found);
+    QCOMPARE(c.beginFrame, std::size_t(0));
+    // The still run ends before the first moving frame (400), by at most one stillness window
+    // (a window that reaches into the motion is not still) and the settle margin.
+    const auto slack = static_cast<std::size_t>((params.stillWindowS + params.settleMarginS) * kRate) + 1;
+    QVERIFY2(c.endFrame <= 400 && c.endFrame + slack >= 400, qPrintable(QString::number(c.endFrame)));
+    QVERIFY(std::abs(c.durationS - static_cast<double>(c.endFrame - c.beginFrame) / kRate) < 0.011);
+    for (Segment seg : kAllSegments) {
+      // The wobble averages out over whole periods to within its amplitude over the run's
+      // length (0.002 rad/s over about 10 periods): 1e-4 rad/s.
+      QVERIFY((at(c.gyrBiasRadS, seg) - offset.cast<double>()).norm() < 1e-4);
+      QVERIFY(std::abs(at(c.gravitySensorMs2, seg).z() - 9.81) < 1e-3);
+    }
+  }
+
+  void standing_notFoundWhenTheRecordingStartsMoving() {
+    const StandingCalibration c = detectStanding(standThenWalk(0.0, 5.0, Eigen::Vector3f::Zero()), CleaningParams{});
+    QVERIFY(!c.found);
+  }
+
+  // A thigh whose heading is off by delta: the correction finds delta, to well under a degree
+  // (the golden-section search stops at a few 1e-4 rad); a true heading gives about zero.
+  void hingeHeadingCorrection_recoversTheThighsHeadingError() {
+    std::vector<Eigen::Quaterniond> thigh, shank, thighOff;
+    std::vector<std::size_t> frames;
+    const double delta = 0.2;
+    const Eigen::Quaterniond turn = quatAboutZ(delta);
+    for (std::size_t k = 0; k < 200; ++k) {
+      const double phase = 2.0 * kPi * static_cast<double>(k) / 100.0;
+      // Hip flexion with some abduction, the knee flexing about the thigh's lateral (X) axis.
+      const Eigen::Quaterniond hip =
+          Eigen::Quaterniond(Eigen::AngleAxisd(0.4 * std::sin(phase), Eigen::Vector3d::UnitX())) *
+          Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * std::cos(phase), Eigen::Vector3d::UnitY()));
+      const Eigen::Quaterniond knee(Eigen::AngleAxisd(-0.5 * (1.0 + std::sin(phase + 1.0)), Eigen::Vector3d::UnitX()));
+      thigh.push_back(hip);
+      shank.push_back(hip * knee);
+      thighOff.push_back(turn * hip * turn.conjugate()); // as a sensor with the heading error sees it
+      frames.push_back(k);
+    }
+    QVERIFY(std::abs(hingeHeadingCorrection(thighOff, shank, frames) - delta) < 2e-3);
+    QVERIFY(std::abs(hingeHeadingCorrection(thigh, shank, frames)) < 2e-3);
+    // Too few frames to judge: no correction.
+    QCOMPARE(hingeHeadingCorrection(thighOff, shank, std::vector<std::size_t>(frames.begin(), frames.begin() + 10)),
+             0.0);
+  }
+
+  // Four segments whose headings swing within each stride about the walking direction, and a
+  // 90 deg left turn half way: the track is flat within the swing's residue and ends at pi/2.
+  void walkingHeading_averagesTheStrideSwing_followsATurn() {
+    const std::size_t n = 2000;
+    const double cycleS = 1.0;
+    std::array<std::vector<double>, kSegmentCount> twist;
+    for (int s = 0; s < kSegmentCount; ++s) {
+      auto& tw = twist[static_cast<std::size_t>(s)];
+      tw.resize(n);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double t = static_cast<double>(k) / kRate;
+        const double walking = t < 10.0 ? 0.0 : t < 11.0 ? 0.5 * kPi * (t - 10.0) : 0.5 * kPi;
+        // Each sensor has its own mounting offset and its own phase of the swing.
+        tw[k] = wrapAngleRad(0.3 * s - 1.0 + walking + 0.15 * std::sin(2.0 * kPi * t / cycleS + s));
+      }
+    }
+    const HeadingTrack h = trackWalkingHeading(twist, FrameRange{200, 400}, cycleS, kRate, AlignmentParams{});
+    QCOMPARE(h.walkingRad.size(), n);
+    // Over whole cycles the swing averages out (the moving average is one cycle long).
+    for (std::size_t k = 100; k < 950; ++k) QVERIFY2(std::abs(h.walkingRad[k]) < 0.01, qPrintable(QString::number(k)));
+    for (std::size_t k = 1200; k < 1900; ++k) QVERIFY(std::abs(h.walkingRad[k] - 0.5 * kPi) < 0.01);
+  }
+
+  // The ankle accelerates (2 m/s^2) everywhere but in one stretch of the search range: the flat
+  // window moves there and keeps its length; the standing stance is left alone.
+  void flatWindows_moveToWhereTheAnkleIsStill() {
+    const std::size_t n = 300;
+    std::vector<Eigen::Quaternionf> fromStanding(n, Eigen::Quaternionf::Identity());
+    std::vector<Eigen::Vector3f> gyr(n, Eigen::Vector3f::Zero()), acc(n, Eigen::Vector3f(2.0f, 0.0f, 0.0f));
+    const SpatialParams sp;
+    std::vector<Stance> stances{makeStance(Side::Left, 0.0, 50.0, sp), makeStance(Side::Left, 100.0, 200.0, sp)};
+    stances[0].fromStanding = true;
+    const Stance before = stances[1], standing = stances[0];
+    const std::size_t len = before.flatEnd - before.flatBegin;
+    // Still from 124 on, for the window's length: inside the search range (105 to 170).
+    for (std::size_t k = 124; k < 124 + len; ++k) acc[k].setZero();
+    const SegmentMotion motion{&fromStanding, Eigen::Quaterniond::Identity(), &gyr, &acc};
+    placeFlatWindows(motion, stances, Eigen::Vector3d(0, 0, 0.2), kRate, sp);
+    QCOMPARE(stances[1].flatEnd - stances[1].flatBegin, len);
+    // The 5 Hz filter blurs the still stretch's edges by a few frames, symmetrically.
+    QVERIFY2(std::abs(static_cast<double>(stances[1].flatBegin) - 124.0) <= 2.0,
+             qPrintable(QString::number(stances[1].flatBegin)));
+    QVERIFY(stances[1].flatBegin != before.flatBegin);
+    QCOMPARE(stances[0].flatBegin, standing.flatBegin);
+    QCOMPARE(stances[0].flatEnd, standing.flatEnd);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestStageUnits)
+#include "test_stage_units.moc"
