@@ -26,16 +26,7 @@ std::vector<std::size_t> swingPeaks(const std::vector<double>& x, const std::vec
   for (std::size_t k : localMaxima(x, begin, end)) {
     if (walking[k] && x[k] > minPeak) byHeight.push_back(k);
   }
-  std::sort(byHeight.begin(), byHeight.end(), [&](std::size_t a, std::size_t b) { return x[a] > x[b]; });
-  std::vector<std::size_t> peaks;
-  for (std::size_t k : byHeight) {
-    const bool clear = std::all_of(peaks.begin(), peaks.end(), [&](std::size_t p) {
-      return std::abs(static_cast<double>(p) - static_cast<double>(k)) >= separation;
-    });
-    if (clear) peaks.push_back(k);
-  }
-  std::sort(peaks.begin(), peaks.end());
-  return peaks;
+  return tallestSeparated(x, std::move(byHeight), separation);
 }
 
 // The deepest local minimum of x in [lo, hi) with a value below `below`; hi when none.
@@ -61,17 +52,11 @@ bool classicSwingThreshold(const std::vector<double>& x, const std::vector<bool>
   separation = 0.5 * rateHz;
   if (!adaptive) return true;
   std::vector<double> heights;
-  std::size_t walkingSamples = 0;
-  for (std::size_t k = begin; k < end; ++k) walkingSamples += walking[k] ? 1 : 0;
   for (std::size_t k : localMaxima(x, begin, end)) {
     if (walking[k] && x[k] > 0.0) heights.push_back(x[k]);
   }
   if (heights.empty()) return false;
-  std::sort(heights.begin(), heights.end(), std::greater<>());
-  const auto expected =
-      std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(walkingSamples) / cycleSamples));
-  heights.resize(std::min(heights.size(), expected));
-  minPeak = 0.3 * median(heights);
+  minPeak = 0.3 * medianOfLargest(std::move(heights), expectedCycles(walking, begin, end, cycleSamples));
   separation = 0.5 * cycleSamples;
   return true;
 }

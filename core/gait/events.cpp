@@ -119,32 +119,16 @@ std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateR
   }
   if (candidates.empty()) return {};
   // The typical swing peak: the median of the largest ones, as many as there are cycles.
-  std::size_t walkingSamples = 0;
-  for (std::size_t k = begin; k < end; ++k) walkingSamples += walking[k] ? 1 : 0;
-  const auto expected =
-      std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(walkingSamples) / cycleSamples));
   std::vector<double> heights;
   for (std::size_t k : candidates) heights.push_back(lateralRateRadS[k]);
-  std::sort(heights.begin(), heights.end(), std::greater<>());
-  heights.resize(std::min(heights.size(), expected));
-  const double threshold = std::max(params.minSwingPeakRadS, params.swingPeakFraction * median(heights));
+  const double typical = medianOfLargest(std::move(heights), expectedCycles(walking, begin, end, cycleSamples));
+  const double threshold = std::max(params.minSwingPeakRadS, params.swingPeakFraction * typical);
   // Greedy by height: one swing per half cycle at most.
   std::vector<std::size_t> byHeight;
   for (std::size_t k : candidates) {
     if (lateralRateRadS[k] >= threshold) byHeight.push_back(k);
   }
-  std::sort(byHeight.begin(), byHeight.end(),
-            [&](std::size_t a, std::size_t b) { return lateralRateRadS[a] > lateralRateRadS[b]; });
-  std::vector<std::size_t> peaks;
-  const double minSeparation = 0.5 * cycleSamples;
-  for (std::size_t k : byHeight) {
-    const bool clear = std::all_of(peaks.begin(), peaks.end(), [&](std::size_t p) {
-      return std::abs(static_cast<double>(p) - static_cast<double>(k)) >= minSeparation;
-    });
-    if (clear) peaks.push_back(k);
-  }
-  std::sort(peaks.begin(), peaks.end());
-  return peaks;
+  return tallestSeparated(lateralRateRadS, std::move(byHeight), 0.5 * cycleSamples);
 }
 
 struct FoundEvent {

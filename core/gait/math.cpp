@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -216,6 +217,32 @@ PrincipalAxis2 principalAxis(const std::vector<Eigen::Vector2d>& points) {
   out.varianceMajor = eig.eigenvalues()(1);
   out.varianceMinor = eig.eigenvalues()(0);
   return out;
+}
+
+std::vector<std::size_t> tallestSeparated(const std::vector<double>& x, std::vector<std::size_t> byHeight,
+                                          double separation) {
+  std::sort(byHeight.begin(), byHeight.end(), [&](std::size_t a, std::size_t b) { return x[a] > x[b]; });
+  std::vector<std::size_t> peaks;
+  for (std::size_t k : byHeight) {
+    const bool clear = std::all_of(peaks.begin(), peaks.end(), [&](std::size_t p) {
+      return std::abs(static_cast<double>(p) - static_cast<double>(k)) >= separation;
+    });
+    if (clear) peaks.push_back(k);
+  }
+  std::sort(peaks.begin(), peaks.end());
+  return peaks;
+}
+
+double medianOfLargest(std::vector<double> values, std::size_t count) {
+  std::sort(values.begin(), values.end(), std::greater<>());
+  values.resize(std::min(values.size(), count));
+  return median(values);
+}
+
+std::size_t expectedCycles(const std::vector<bool>& walking, std::size_t begin, std::size_t end, double cycleSamples) {
+  std::size_t walkingSamples = 0;
+  for (std::size_t k = begin; k < end; ++k) walkingSamples += walking[k] ? 1 : 0;
+  return std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(walkingSamples) / cycleSamples));
 }
 
 } // namespace gt

@@ -96,6 +96,15 @@ double parabolicOffset(double yMinus, double y0, double yPlus);
 std::vector<std::size_t> localMaxima(const std::vector<double>& x, std::size_t begin, std::size_t end);
 std::vector<std::size_t> localMinima(const std::vector<double>& x, std::size_t begin, std::size_t end);
 
+// Peak picking shared by the event detectors: `candidates` (positions in x) taken greedily by
+// height, each at least `separation` samples from every one taken before; in position order.
+std::vector<std::size_t> tallestSeparated(const std::vector<double>& x, std::vector<std::size_t> candidates,
+                                          double separation);
+// The median of the `count` largest of `values` (all of them when fewer): the typical swing
+// peak, with `count` the gait cycles expected in the walking frames of [begin, end).
+double medianOfLargest(std::vector<double> values, std::size_t count);
+std::size_t expectedCycles(const std::vector<bool>& walking, std::size_t begin, std::size_t end, double cycleSamples);
+
 // Index of the smallest / largest value in [begin, end) (begin when the range is empty).
 std::size_t argMin(const std::vector<double>& x, std::size_t begin, std::size_t end);
 std::size_t argMax(const std::vector<double>& x, std::size_t begin, std::size_t end);
