@@ -106,6 +106,20 @@ int runAnalyze(const Args& arguments) {
     }
     given.*m.field = v;
   }
+  // Any field of the table (gaittracker-cli params), so that an analysis's provenance can be
+  // given back to repeat it.
+  while (takeOption(args, "--param", value)) {
+    const auto eq = value.find('=');
+    if (eq == std::string::npos) return usageError(kName, "--param takes NAME=VALUE, not '" + value + "'");
+    const std::string why = setParam(params, value.substr(0, eq), value.substr(eq + 1));
+    if (!why.empty()) return usageError(kName, "--param: " + why);
+  }
+  // A subject field given with --param is an option too: the recording's measurements fill in
+  // only what no option set.
+  for (double SubjectInfo::*f : {&SubjectInfo::thighLengthM, &SubjectInfo::shankLengthM, &SubjectInfo::hipWidthM,
+                                 &SubjectInfo::standingKneeFlexionDeg, &SubjectInfo::heightM}) {
+    if (std::isnan(given.*f)) given.*f = params.subject.*f;
+  }
   for (const std::string& a : args) {
     if (a.rfind("--", 0) == 0) return usageError(kName, "unknown option or missing value: " + a);
   }
@@ -122,13 +136,8 @@ int runAnalyze(const Args& arguments) {
     // The measurements kept with the recording, as the app and the library analyse it; an
     // option replaces its own.
     params.subject = io::session::subjectFromMetadata(recording.metadata, given);
-    AnalysisResult result = analyze(recording, params);
-    // What the reader found (gaps, ignored columns) belongs with the result, once.
-    std::vector<std::string> warnings;
-    for (const std::string& w : recording.warnings) {
-      if (std::find(result.warnings.begin(), result.warnings.end(), w) == result.warnings.end()) warnings.push_back(w);
-    }
-    result.warnings.insert(result.warnings.begin(), warnings.begin(), warnings.end());
+    // analyze() carries what the reader found (gaps, ignored columns) in the result, once.
+    const AnalysisResult result = analyze(recording, params);
 
     std::vector<std::string> outputs;
     const io::Provenance provenance{io::programVersion(), input, describeParams(params)};

@@ -125,15 +125,9 @@ double typicalSwingPeakRadS(const std::vector<double>& lateralRateRadS, const st
                             double cycleSamples, const EventParams& params, std::size_t begin, std::size_t end) {
   const std::vector<std::size_t> candidates = swingCandidates(lateralRateRadS, walking, params, begin, end);
   if (candidates.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::size_t walkingSamples = 0;
-  for (std::size_t k = begin; k < end; ++k) walkingSamples += walking[k] ? 1 : 0;
-  const auto expected =
-      std::max<std::size_t>(1, static_cast<std::size_t>(static_cast<double>(walkingSamples) / cycleSamples));
   std::vector<double> heights;
   for (std::size_t k : candidates) heights.push_back(lateralRateRadS[k]);
-  std::sort(heights.begin(), heights.end(), std::greater<>());
-  heights.resize(std::min(heights.size(), expected));
-  return median(heights);
+  return medianOfLargest(std::move(heights), expectedCycles(walking, begin, end, cycleSamples));
 }
 
 // Swing peaks: local maxima of the forward rate while walking, above `threshold` (a share of
@@ -147,18 +141,7 @@ std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateR
   for (std::size_t k : candidates) {
     if (lateralRateRadS[k] >= threshold) byHeight.push_back(k);
   }
-  std::sort(byHeight.begin(), byHeight.end(),
-            [&](std::size_t a, std::size_t b) { return lateralRateRadS[a] > lateralRateRadS[b]; });
-  std::vector<std::size_t> peaks;
-  const double minSeparation = 0.5 * cycleSamples;
-  for (std::size_t k : byHeight) {
-    const bool clear = std::all_of(peaks.begin(), peaks.end(), [&](std::size_t p) {
-      return std::abs(static_cast<double>(p) - static_cast<double>(k)) >= minSeparation;
-    });
-    if (clear) peaks.push_back(k);
-  }
-  std::sort(peaks.begin(), peaks.end());
-  return peaks;
+  return tallestSeparated(lateralRateRadS, std::move(byHeight), 0.5 * cycleSamples);
 }
 
 // Motions of the shank that gave no stride. Within a cycle of walking and outside the measured

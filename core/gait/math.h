@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace gt {
@@ -24,6 +25,12 @@ inline double wrapAngleRad(double a) {
   if (a < -kPi && a > -3.0 * kPi) return a + 2.0 * kPi;
   return std::remainder(a, 2.0 * kPi);
 }
+
+// The horizontal part of a global-frame vector (Z up).
+inline Eigen::Vector3d horizontal(const Eigen::Vector3d& v) { return {v.x(), v.y(), 0.0}; }
+
+// `v` with `decimals` digits after the point, for warnings ("a gap of 0.25 s").
+std::string fixedDecimals(double v, int decimals);
 
 // Rotation vector (axis times angle, rad) to quaternion, exact for any angle.
 Eigen::Quaterniond quatFromRotationVector(const Eigen::Vector3d& rotVecRad);
@@ -88,6 +95,15 @@ double parabolicOffset(double yMinus, double y0, double yPlus);
 // (plateaus count once, at their first sample).
 std::vector<std::size_t> localMaxima(const std::vector<double>& x, std::size_t begin, std::size_t end);
 std::vector<std::size_t> localMinima(const std::vector<double>& x, std::size_t begin, std::size_t end);
+
+// Peak picking shared by the event detectors: `candidates` (positions in x) taken greedily by
+// height, each at least `separation` samples from every one taken before; in position order.
+std::vector<std::size_t> tallestSeparated(const std::vector<double>& x, std::vector<std::size_t> candidates,
+                                          double separation);
+// The median of the `count` largest of `values` (all of them when fewer): the typical swing
+// peak, with `count` the gait cycles expected in the walking frames of [begin, end).
+double medianOfLargest(std::vector<double> values, std::size_t count);
+std::size_t expectedCycles(const std::vector<bool>& walking, std::size_t begin, std::size_t end, double cycleSamples);
 
 // Index of the smallest / largest value in [begin, end) (begin when the range is empty).
 std::size_t argMin(const std::vector<double>& x, std::size_t begin, std::size_t end);

@@ -22,14 +22,6 @@ namespace gt {
 
 namespace {
 
-std::string fmt(double v, int precision = 1) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
-
 void report(ProgressSink* sink, double fraction, std::string_view stage) {
   if (sink && !sink->progress(fraction, stage)) throw AnalysisCancelled{};
 }
@@ -191,7 +183,7 @@ double walkedDistance(const Context& c, const PerSide<LegTrack>& legs, AnalysisR
     result.distanceNotMeasured.push_back({b.startS, b.endS});
     result.warnings.push_back("the distance walked across the " +
                               std::string(b.kind == BoutEnd::Gap ? "gap in the samples" : "counter restart") +
-                              " from " + fmt(b.startS, 2) + " to " + fmt(b.endS, 2) +
+                              " from " + fixedDecimals(b.startS, 2) + " to " + fixedDecimals(b.endS, 2) +
                               " s is not measured: the distance and the speed leave it out");
   }
   return total;
@@ -225,6 +217,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   const BodyDimensions body{result.limbs.thighM, result.limbs.shankM, hip.widthM};
   const PerSide<std::vector<Eigen::Vector3d>> footprints =
       placeFootprints(legs, angles, f.walkingHeadingRad(), c.o.standEnd, body, sp);
+  result.footprints = footprintsInTimeOrder(stancesOf(legs), footprints, f.timeS(), f.walkingHeadingRad());
   result.strides = strideParameters(StrideInput{legs, footprints, refs, equations, lengths, angles, f.timeS(),
                                                 result.turns, c.o.gapBefore, *c.faults, rate},
                                     params.subject, sp);
@@ -233,8 +226,10 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.standingKneeFlexionDeg = standingKneeRad * kDegPerRad;
   result.standingKneeSource = kneeEntered ? ValueSource::Entered : ValueSource::Population;
   result.poses = skeletonOverTime(sk, angles, legs, footprints, body, standingKneeRad);
+  const std::vector<PathPoint> path =
+      sp.distanceFromFootPaths ? std::vector<PathPoint>{} : footprintPath(result.footprints);
   const double distanceM =
-      sp.distanceFromFootPaths ? walkedDistance(c, legs, result) : footprintPathM(stancesOf(legs), footprints);
+      sp.distanceFromFootPaths ? walkedDistance(c, legs, result) : (path.empty() ? 0.0 : path.back().distanceM);
   const GaitSummary summary = summariseGait(result.strides, result.events, result.walkingBouts, distanceM);
   result.summary = summary.summary;
   result.symmetry = summary.symmetry;
@@ -242,7 +237,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.walkingSpeedMS = summary.walkingSpeedMS;
   result.cadenceStepsMin = summary.cadenceStepsMin;
   if (hip.source != ValueSource::Entered && !result.strides.empty())
-    result.warnings.push_back("step width uses a population hip width of " + fmt(hip.widthM, 2) +
+    result.warnings.push_back("step width uses a population hip width of " + fixedDecimals(hip.widthM, 2) +
                               " m: enter the patient's hip width for a measured value");
 }
 
@@ -283,7 +278,7 @@ void describeBouts(const WalkingFound& walk, const Calibrated& cal, const Orient
     d.calibration = calibrationOf(cal.segments, b.lastFrame, o.timeS);
     result.bouts.push_back(d);
     if (!d.analysed) {
-      result.warnings.push_back("the walking from " + fmt(o.timeS[b.firstFrame]) + " to " + fmt(o.timeS[b.lastFrame]) +
+      result.warnings.push_back("the walking from " + fixedDecimals(o.timeS[b.firstFrame], 1) + " to " + fixedDecimals(o.timeS[b.lastFrame], 1) +
                                 " s is not analysed: no standing still before it calibrated the sensors");
     }
   }
@@ -294,7 +289,7 @@ void describeBouts(const WalkingFound& walk, const Calibrated& cal, const Orient
 AnalysisResult analyze(const Recording& rec, const PipelineParams& params, ProgressSink* progress) {
   if (rec.frames.empty()) throw AnalysisError{"the recording holds no samples"};
   if (!(rec.rateHz >= 50.0 && rec.rateHz <= 1000.0))
-    throw AnalysisError{"sampling rate " + fmt(rec.rateHz) + " Hz is outside 50-1000 Hz"};
+    throw AnalysisError{"sampling rate " + fixedDecimals(rec.rateHz, 1) + " Hz is outside 50-1000 Hz"};
   const double rate = rec.rateHz;
   AnalysisResult result;
   result.rateHz = rate;
