@@ -88,7 +88,7 @@ std::vector<const Stride*> summaryStrides(const AnalysisResult& r, Side side) {
   }
   if (chosen.empty()) {
     for (const Stride& s : r.strides) {
-      if (s.side == side) chosen.push_back(&s);
+      if (s.side == side && (s.quality & kNeverInSummary) == 0) chosen.push_back(&s);
     }
   }
   return chosen;

@@ -17,6 +17,7 @@ add_library(gt_gait STATIC
   footprints.cpp
   skeleton.cpp
   parameters.cpp
+  plausibility.cpp
   streaming.cpp
   params.cpp
   tracking.cpp

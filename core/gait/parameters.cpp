@@ -167,7 +167,9 @@ double cadenceStepsMin(const std::vector<Stride>& strides) {
     if ((s.quality & kExcludedFromSummary) == 0) cycles.push_back(s.cycleTimeS);
   }
   if (cycles.empty()) {
-    for (const Stride& s : strides) cycles.push_back(s.cycleTimeS);
+    for (const Stride& s : strides) {
+      if ((s.quality & kNeverInSummary) == 0) cycles.push_back(s.cycleTimeS);
+    }
   }
   const Stat cyc = describe(cycles);
   return cyc.n > 0 ? 120.0 / cyc.mean : kNaN;
@@ -237,7 +239,7 @@ std::array<SideSummary, 2> summarise(const std::vector<Stride>& strides) {
     }
     if (chosen.empty()) {
       for (const Stride& s : strides) {
-        if (s.side == side) chosen.push_back(&s);
+        if (s.side == side && (s.quality & kNeverInSummary) == 0) chosen.push_back(&s);
       }
     }
     auto stat = [&](double Stride::*field) {

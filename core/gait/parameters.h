@@ -39,10 +39,15 @@ struct StrideInput {
 std::vector<Stride> strideParameters(const StrideInput& in, const SubjectInfo& subject, const SpatialParams& params);
 
 // Per-side summaries over the strides a clinician would average: those without a turn, a gap,
-// a sensor fault, irregular timing or gait initiation/termination (all strides if none is clean).
+// a sensor fault, irregular timing or gait initiation/termination, nor a failed plausibility
+// check (core/gait/plausibility.h). When no stride is that clean, all strides but the
+// implausible ones.
 std::array<SideSummary, 2> summarise(const std::vector<Stride>& strides);
-inline constexpr std::uint32_t kExcludedFromSummary =
-    kQualityTurn | kQualityGap | kQualitySensorFault | kQualityIrregularTiming | kQualityGaitStartStop;
+// Figures the plausibility checks do not trust: never averaged, not even when nothing else is left.
+inline constexpr std::uint32_t kNeverInSummary =
+    kQualitySpeedRange | kQualityCycleRange | kQualityImplausible | kQualityAccUnit | kQualitySwappedSensors;
+inline constexpr std::uint32_t kExcludedFromSummary = kQualityTurn | kQualityGap | kQualitySensorFault |
+                                                      kQualityIrregularTiming | kQualityGaitStartStop | kNeverInSummary;
 
 struct GaitSummary {
   std::array<SideSummary, 2> summary{}; // by Side

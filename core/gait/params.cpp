@@ -80,6 +80,7 @@ std::vector<std::pair<std::string, std::string>> describeParams(const PipelinePa
   d.emplace_back("subject.shank_length_m", num(p.subject.shankLengthM));
   d.emplace_back("subject.hip_width_m", num(p.subject.hipWidthM));
   d.emplace_back("subject.standing_knee_flexion_deg", num(p.subject.standingKneeFlexionDeg));
+  describePlausibility(p.plausibility, d);
   return d;
 }
 

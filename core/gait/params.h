@@ -6,6 +6,7 @@
 #include "core/gait/cleaning.h"
 #include "core/gait/events.h"
 #include "core/gait/orientation.h"
+#include "core/gait/plausibility.h"
 #include "core/gait/result.h"
 #include "core/gait/spatial.h"
 
@@ -21,6 +22,7 @@ struct PipelineParams {
   AlignmentParams alignment;
   EventParams events;
   SpatialParams spatial;
+  PlausibilityParams plausibility;
   SubjectInfo subject;
 
   // The paper's method as written, stage by stage, for the ablation benchmark.

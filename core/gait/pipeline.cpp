@@ -6,6 +6,7 @@
 #include "core/gait/lengths.h"
 #include "core/gait/math.h"
 #include "core/gait/parameters.h"
+#include "core/gait/plausibility.h"
 #include "core/gait/skeleton.h"
 #include "core/gait/strides.h"
 #include "core/gait/tracking.h"
@@ -329,6 +330,10 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     std::vector<Eigen::Vector3f>().swap(o.gyrBiasRadS[s]);
   }
   gaitStages(context, tracked, leverArms, result);
+  // Stage 11: the plausibility table over the finished figures.
+  applyPlausibility(
+      result, gatherSensorEvidence(rec, standing.gravitySensorMs2, standing.found, standing.durationS, walk.walking),
+      params.plausibility);
   for (std::size_t k = 0; k < o.n; ++k) result.poses[k].index = rec.frames[k].index;
   report(progress, 1.0, "done");
   return result;

@@ -41,8 +41,21 @@ enum QualityFlag : std::uint32_t {
   kQualityProvisionalLengths = 1u << 5, // limb lengths not converged yet (live) or population values
   kQualityIrregularTiming = 1u << 6,    // cycle time far from its neighbours (stop, stumble, start)
   kQualityGaitStartStop = 1u << 7,      // first or last stride of a walking bout
+  // The plausibility checks (core/gait/plausibility.h, one table in docs/definitions.md).
+  kQualityLongStride = 1u << 8,          // stride longer than 2.5 leg lengths (thigh + shank)
+  kQualityNegativeStep = 1u << 9,        // step length below zero: the foot ended behind the other
+  kQualityKneeRange = 1u << 10,          // knee range of motion above 90 deg
+  kQualityKneeHyperextension = 1u << 11, // knee at foot strike beyond -15 deg
+  kQualitySpeedRange = 1u << 12,         // stride (or walking) speed outside the human range
+  kQualityCycleRange = 1u << 13,         // cycle time outside the human range
+  kQualityWeakEvent = 1u << 14,          // an event of the stride has a low confidence
+  kQualityImplausible = 1u << 15,        // an impossible value that another check confirms
+  kQualityDistanceMismatch = 1u << 16,   // walk: distance, strides' progression and cadence x step x time disagree
+  kQualityTimeMismatch = 1u << 17,       // walk: walking time and the strides' time disagree
+  kQualityAccUnit = 1u << 18,            // standing specific force far from 1 g: wrong unit or scale
+  kQualitySwappedSensors = 1u << 19,     // the shank swings less than the thigh: sensors swapped
 };
-inline constexpr std::uint32_t kAllQualityFlags = (1u << 8) - 1u;
+inline constexpr std::uint32_t kAllQualityFlags = (1u << 20) - 1u;
 std::vector<std::string_view> qualityFlagNames(std::uint32_t flags);
 std::uint32_t qualityFlagFromName(std::string_view name); // 0 when unknown
 
@@ -157,6 +170,12 @@ struct SubjectInfo {
   double heightM = kNaN;
 };
 
+// A walk-level quality flag with its likely cause, one line a user can act on.
+struct QualityNote {
+  std::uint32_t flag = 0; // one QualityFlag bit
+  std::string cause;
+};
+
 struct AnalysisResult {
   int schemaVersion = 1;
   double rateHz = 0.0;
@@ -177,6 +196,10 @@ struct AnalysisResult {
   double cadenceStepsMin = kNaN;
   std::vector<Turn> turns;
   std::vector<std::string> warnings;
+  // Why the walk's own figures (distance, walking speed, cadence) or all its figures are not
+  // trusted: the union of the notes' flags, and the notes in bit order. 0: nothing found.
+  std::uint32_t quality = 0;
+  std::vector<QualityNote> qualityNotes;
   std::vector<Pose> poses; // one per analysed recording frame, in frame order
 };
 

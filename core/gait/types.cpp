@@ -12,9 +12,27 @@ constexpr std::array<std::string_view, kSegmentCount> kSegmentNames = {"left_thi
                                                                        "right_shank"};
 constexpr std::array<std::string_view, kJointCount> kJointNames = {"left_hip",   "right_hip",  "left_knee",
                                                                    "right_knee", "left_ankle", "right_ankle"};
-constexpr std::array<std::string_view, 8> kQualityNames = {
-    "turn", "poor_length_fit",     "integration_drift", "sensor_fault",
-    "gap",  "provisional_lengths", "irregular_timing",  "gait_start_stop"};
+constexpr std::array<std::string_view, 20> kQualityNames = {"turn",
+                                                            "poor_length_fit",
+                                                            "integration_drift",
+                                                            "sensor_fault",
+                                                            "gap",
+                                                            "provisional_lengths",
+                                                            "irregular_timing",
+                                                            "gait_start_stop",
+                                                            "long_stride",
+                                                            "negative_step",
+                                                            "knee_range",
+                                                            "knee_hyperextension",
+                                                            "speed_range",
+                                                            "cycle_range",
+                                                            "weak_event",
+                                                            "implausible",
+                                                            "distance_mismatch",
+                                                            "time_mismatch",
+                                                            "acc_unit",
+                                                            "swapped_sensors"};
+static_assert(kQualityNames.size() == 20 && kAllQualityFlags == (1u << kQualityNames.size()) - 1u);
 } // namespace
 
 std::string_view segmentName(Segment s) { return at(kSegmentNames, s); }

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 11 (issue 10 item 3, issue 14 item 4, issue 15 item 2): the one table of plausibility
+// checks. Each check compares a figure with physics, with the human range or with another
+// figure that must agree with it; a check that fails sets a quality flag on the stride or on the
+// walk, with its likely cause, and keeps the figure out of the summary (docs/definitions.md,
+// "Plausibility"). The checks never change a figure: with no flag set, every number is as before.
+#pragma once
+
+#include "core/gait/result.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gt {
+
+// Every check's threshold, with its unit and why it is where it is. The table in
+// docs/definitions.md lists the same rows (plausibilityChecks() below).
+struct PlausibilityParams {
+  // -- per stride: physically impossible values (issue 15: kept unless another check agrees) --
+  double maxStrideLegLengths = 2.5;      // stride / (thigh + shank): a walking stride beyond 2.5 leg lengths is a leap
+  double minStepLengthM = 0.0;           // a step that ends behind the other foot: only step-to gait comes near it
+  double maxKneeRomDeg = 90.0;           // knee range over a stride: normal gait uses about 60 deg, stairs 90
+  double minKneeAtFootStrikeDeg = -15.0; // knee at foot strike: beyond 15 deg of hyperextension the joint fails
+  // -- per stride: outside the human range of walking (always left out of the summary) --
+  double minStrideSpeedMS = 0.03; // slower is standing with a foot shuffled, not a stride
+  double maxStrideSpeedMS = 3.0;  // race walkers reach about 4 m/s; clinical walks stay under 2.5
+  double minCycleTimeS = 0.5;     // faster than 240 steps/min is running
+  double maxCycleTimeS = 5.0;     // the slowest walkers with aids take about 4 s per stride
+  // -- per stride: an event the detector rated weak (events[].confidence) --
+  // The detector's own scale: below 0.2 the swing or its trough is hardly there. Such strides
+  // stay in the summary (10-25 % of the real walks' events rate below it, their strides' values
+  // are not off for that), but the flag confirms an impossible value on the same stride.
+  double minEventConfidence = 0.2;
+  // -- corroboration of the impossible values (issue 15) --
+  double preferredStandingS = 5.0; // the guide asks for 5 s of standing: shorter is a short calibration
+  double maxStrideSideRatio = 1.3; // both feet travel the same distance: a stride 30 % off the other leg's disagrees
+  // -- the walk's figures must agree with each other (issue 10 item 3) --
+  double maxDistanceMismatch = 0.35; // relative: distance, strides' progression, cadence x step x time
+  double distanceSlackStrides = 1.5; // and absolute: the unpaired first and last steps of each bout
+  double maxTimeMismatch = 0.35;     // relative: walking time against the strides' summed cycle times
+  double timeSlackCycles = 1.5;      // and absolute, in typical cycles (the same unpaired steps)
+  double minWalkingSpeedMS = 0.05;   // the walk as a whole: slower than any recorded pathological gait
+  double maxWalkingSpeedMS = 2.5;    // faster than the fastest comfortable-to-brisk adult walking
+  // -- placement and units (issue 14 item 4) --
+  double minStandingForceG = 0.8;    // standing still, each accelerometer measures gravity: 1 g
+  double maxStandingForceG = 1.25;   // beyond +-20-25 %: a wrong unit (x9.81) or an uncalibrated sensor
+  double minShankToThighSwing = 1.0; // the shank swings faster than the thigh in every gait (rms rate ratio)
+};
+
+// One row of the table: what is checked, against which parameter, and why.
+struct PlausibilityCheck {
+  std::uint32_t flag = 0;     // the QualityFlag it sets
+  std::string_view scope;     // "stride" or "walk"
+  std::string_view check;     // what is compared
+  std::string_view param;     // the PlausibilityParams field(s), as in describePlausibility
+  std::string_view unit;      // of the threshold
+  std::string_view inSummary; // what happens to the figure
+};
+const std::vector<PlausibilityCheck>& plausibilityChecks();
+
+// name = value pairs for provenance ("plausibility.max_knee_rom_deg" = "90").
+void describePlausibility(const PlausibilityParams& p, std::vector<std::pair<std::string, std::string>>& out);
+
+// The flags this stage sets. Re-running it first clears them, so it can run again on an edited
+// result (the tests inject errors into real results that way).
+inline constexpr std::uint32_t kImpossibleValueFlags =
+    kQualityLongStride | kQualityNegativeStep | kQualityKneeRange | kQualityKneeHyperextension;
+inline constexpr std::uint32_t kPlausibilityFlags = kImpossibleValueFlags | kQualitySpeedRange | kQualityCycleRange |
+                                                    kQualityWeakEvent | kQualityImplausible | kQualityDistanceMismatch |
+                                                    kQualityTimeMismatch | kQualityAccUnit | kQualitySwappedSensors;
+
+// What the sensors say about placement and units, gathered by the pipeline from the recording.
+struct SensorEvidence {
+  PerSegment<double> standingForceG = PerSegment<double>::filled(kNaN);     // |mean specific force| while standing / g
+  PerSegment<double> walkingRateRmsRadS = PerSegment<double>::filled(kNaN); // rms |angular rate| while walking
+  bool standingFound = false;
+  double standingS = 0.0; // how long the calibration's standing lasted
+};
+// `standingGravitySensorMs2`: each sensor's mean specific force over the standing period (the
+// calibration's); `walking`: per frame of `recording`.
+SensorEvidence gatherSensorEvidence(const Recording& recording,
+                                    const std::array<Eigen::Vector3d, kSegmentCount>& standingGravitySensorMs2,
+                                    bool standingFound, double standingS, const std::vector<bool>& walking);
+
+// Runs every check on `result` (strides, events, summary and walk figures as the earlier stages
+// made them): sets the strides' flags, summarises again without the strides they exclude, and
+// sets the walk's quality with one note per walk-level flag naming the likely cause. Pure in
+// all but `result`.
+void applyPlausibility(AnalysisResult& result, const SensorEvidence& sensors, const PlausibilityParams& params = {});
+
+} // namespace gt
