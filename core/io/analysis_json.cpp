@@ -300,6 +300,18 @@ void writeAnalysisJson(const gt::AnalysisResult& r, const Provenance& provenance
   w.beginArray();
   for (const std::string& warning : r.warnings) w.value(warning);
   w.endArray();
+
+  w.key("quality");
+  w.beginArray();
+  for (const gt::QualityNote& note : r.qualityNotes) {
+    w.beginObject();
+    w.key("flag");
+    w.value(gt::qualityFlagNames(note.flag).front());
+    w.key("cause");
+    w.value(note.cause);
+    w.endObject();
+  }
+  w.endArray();
   w.endObject();
 }
 
@@ -401,6 +413,20 @@ gt::AnalysisResult parseAnalysisJson(std::string_view text, std::string_view nam
 
   for (const json::Value& item : in.array(root, "warnings")) {
     r.warnings.push_back(in.require(item, json::Value::Type::String, "each warning").text);
+  }
+
+  // Analyses stored before the plausibility checks existed lack the walk's quality: nothing
+  // was checked, so nothing is flagged.
+  const bool checked =
+      std::any_of(root.members.begin(), root.members.end(), [](const json::Member& m) { return m.key == "quality"; });
+  if (checked) {
+    for (const json::Value& item : in.array(root, "quality")) {
+      const json::Value& flag = in.member(in.element(item, "quality"), "flag");
+      const std::uint32_t bit = flag.type == json::Value::Type::String ? gt::qualityFlagFromName(flag.text) : 0u;
+      if (bit == 0) in.fail(flag, "unknown quality flag (see docs/formats.md)");
+      r.qualityNotes.push_back({bit, in.string(item, "cause")});
+      r.quality |= bit;
+    }
   }
   return r;
 }
