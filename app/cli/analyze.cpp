@@ -2,6 +2,7 @@
 // gaittracker-cli analyze: a four-sensor recording in; gait parameters (JSON), the skeleton over
 // time (CSV) and a short summary out.
 #include "app/cli/commands.h"
+#include "core/gait/parameters.h"
 #include "core/gait/params.h"
 #include "core/gait/pipeline.h"
 #include "core/io/analysis_json.h"
@@ -75,7 +76,16 @@ void printSummary(const std::string& input, const Recording& recording, const An
   std::cout << "limb lengths: thigh " << fixed(r.limbs.thighM, 3, "m") << ", shank " << fixed(r.limbs.shankM, 3, "m")
             << " (" << valueSourceName(r.limbs.source) << ")\n";
   std::cout << "distance " << fixed(r.distanceM, 2, "m") << ", speed " << fixed(r.walkingSpeedMS, 2, "m/s")
-            << ", cadence " << fixed(r.cadenceStepsMin, 1, "steps/min") << "\n";
+            << ", cadence " << fixed(r.cadenceStepsMin, 1, "steps/min")
+            << (r.quality != 0 ? " (not trusted: see below)" : "") << "\n";
+  // One line per walk-level plausibility flag, naming its likely cause (core/gait/plausibility.h).
+  for (const QualityNote& note : r.qualityNotes)
+    std::cout << "warning: " << qualityFlagNames(note.flag).front() << ": " << note.cause << "\n";
+  std::size_t flaggedStrides = 0;
+  for (const Stride& s : r.strides) flaggedStrides += (s.quality & kNeverInSummary) ? 1 : 0;
+  if (flaggedStrides > 0)
+    std::cout << "plausibility: " << flaggedStrides << " of " << r.strides.size()
+              << " strides left out of the summary as implausible (their reasons: the strides' quality in --json)\n";
   if (!r.warnings.empty()) {
     std::cout << "warnings (" << r.warnings.size() << "):\n";
     for (const std::string& w : r.warnings) std::cout << "  " << w << "\n";
