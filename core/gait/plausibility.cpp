@@ -96,7 +96,7 @@ std::uint32_t rangeFlags(const Stride& s, double legM, const PlausibilityParams&
   return q;
 }
 
-// The stride's own events (its foot strikes and toe off), found by side, type and time.
+// The stride's own foot strikes, found by side, type and time.
 bool hasWeakEvent(const Stride& s, const std::vector<GaitEvent>& events, double minConfidence) {
   constexpr double kSameS = 1e-6;
   auto weakAt = [&](EventType type, double t) {
@@ -107,15 +107,15 @@ bool hasWeakEvent(const Stride& s, const std::vector<GaitEvent>& events, double 
     }
     return false;
   };
-  return weakAt(EventType::FootStrike, s.startS) || weakAt(EventType::ToeOff, s.toeOffS) ||
-         weakAt(EventType::FootStrike, s.endS);
+  // The foot strikes bound the stride and time its knee at foot strike. The toe off only splits
+  // stance from swing, and its rating runs low on clean walks (median 0.1 on the demo walk).
+  return weakAt(EventType::FootStrike, s.startS) || weakAt(EventType::FootStrike, s.endS);
 }
 
 // Issue 15: an impossible value leaves the summary only when another check agrees, since real
 // pathology (hyperextension after a stroke, step-to gait) produces some of them.
-bool corroborated(const Stride& s, bool shortCalibration, const PerSide<double>& medianStrideM,
-                  const PlausibilityParams& p) {
-  if (shortCalibration) return true;
+bool corroborated(const Stride& s, bool doubted, const PerSide<double>& medianStrideM, const PlausibilityParams& p) {
+  if (doubted) return true;
   if (std::popcount(s.quality & kImpossibleValueFlags) >= 2) return true;
   if ((s.quality & ~(kImpossibleValueFlags | kQualityImplausible)) != 0) return true;
   // Both feet travel the same distance, whatever the gait: strides of the two legs agree.
@@ -127,13 +127,17 @@ bool corroborated(const Stride& s, bool shortCalibration, const PerSide<double>&
   return false;
 }
 
-void flagStrides(AnalysisResult& r, const PerSide<std::uint32_t>& sensorFlags, const SensorEvidence& ev,
-                 const PlausibilityParams& p) {
+void flagStrides(AnalysisResult& r, const PerSide<std::uint32_t>& sensorFlags, const PlausibilityParams& p) {
   const double legM = r.limbs.thighM + r.limbs.shankM;
   for (Stride& s : r.strides) {
     s.quality |= sensorFlags[s.side] | rangeFlags(s, legM, p);
     if (hasWeakEvent(s, r.events, p.minEventConfidence)) s.quality |= kQualityWeakEvent;
   }
+}
+
+// Marks the impossible values another check agrees with. `doubted`: a check on the whole walk
+// (its calibration, its figures) already doubts every stride.
+void confirmImpossible(AnalysisResult& r, bool doubted, const PlausibilityParams& p) {
   PerSide<double> medianStrideM = PerSide<double>::filled(kNaN);
   for (Side side : kBothSides) {
     std::vector<double> lengths;
@@ -142,11 +146,19 @@ void flagStrides(AnalysisResult& r, const PerSide<std::uint32_t>& sensorFlags, c
     }
     medianStrideM[side] = medianOf(lengths);
   }
-  const bool shortCalibration = !ev.standingFound || ev.standingS < p.preferredStandingS;
   for (Stride& s : r.strides) {
-    if ((s.quality & kImpossibleValueFlags) && corroborated(s, shortCalibration, medianStrideM, p))
+    if ((s.quality & kImpossibleValueFlags) && corroborated(s, doubted, medianStrideM, p))
       s.quality |= kQualityImplausible;
   }
+}
+
+// The summary again, without what the checks exclude (the same numbers when none fired).
+void summariseAgain(AnalysisResult& r) {
+  const GaitSummary summary = summariseGait(r.strides, r.events, r.walkingBouts, r.distanceM);
+  r.summary = summary.summary;
+  r.symmetry = summary.symmetry;
+  r.walkingSpeedMS = summary.walkingSpeedMS;
+  r.cadenceStepsMin = summary.cadenceStepsMin;
 }
 
 // ---- the walk's figures (issue 10 item 3) ----
@@ -158,7 +170,7 @@ bool disagree(double a, double b, double rel, double slack) {
 }
 
 // Distance three ways: as measured, the strides' progression (each leg's strides cover the walk:
-// the mean of the legs' sums) and cadence x step length x walking time.
+// the mean of the legs' sums) and cadence x step length x walking time (two steps per cycle).
 void checkDistance(const AnalysisResult& r, const PlausibilityParams& p, std::vector<QualityNote>& notes) {
   PerSide<double> sum{}, count{};
   std::vector<double> lengths;
@@ -171,13 +183,15 @@ void checkDistance(const AnalysisResult& r, const PlausibilityParams& p, std::ve
   if (lengths.empty() || !std::isfinite(r.distanceM)) return;
   const double legs = (count.left() > 0 ? 1.0 : 0.0) + (count.right() > 0 ? 1.0 : 0.0);
   const double progressionM = (sum.left() + sum.right()) / legs;
-  const double walkingS = r.walkingSpeedMS > 0.0 ? r.distanceM / r.walkingSpeedMS : kNaN;
-  std::vector<double> steps;
-  for (const SideSummary& side : r.summary) {
-    if (std::isfinite(side.stepLengthM.mean)) steps.push_back(side.stepLengthM.mean);
+  // Cadence and step length of every stride (medians: the figure must not hang on which strides
+  // the summary keeps), over the summary's walking time.
+  std::vector<double> steps, cycles;
+  for (const Stride& s : r.strides) {
+    steps.push_back(s.stepLengthM);
+    cycles.push_back(s.cycleTimeS);
   }
-  const double stepM = steps.empty() ? kNaN : (steps.front() + steps.back()) / 2.0;
-  const double fromCadenceM = r.cadenceStepsMin / 60.0 * stepM * walkingS;
+  const double walkingS = r.walkingSpeedMS > 0.0 ? r.distanceM / r.walkingSpeedMS : kNaN;
+  const double fromCadenceM = 2.0 / medianOf(cycles) * medianOf(steps) * walkingS;
   const double slackM = p.distanceSlackStrides * medianOf(lengths);
   const bool dp = disagree(r.distanceM, progressionM, p.maxDistanceMismatch, slackM);
   const bool dc = disagree(r.distanceM, fromCadenceM, p.maxDistanceMismatch, slackM);
@@ -308,15 +322,20 @@ void applyPlausibility(AnalysisResult& r, const SensorEvidence& sensors, const P
   r.qualityNotes.clear();
   std::vector<QualityNote> notes;
   const PerSide<std::uint32_t> sensorFlags = sensorChecks(sensors, p, notes);
-  flagStrides(r, sensorFlags, sensors, p);
-  // The summary again, without what the checks exclude (the same numbers when none fired).
-  const GaitSummary summary = summariseGait(r.strides, r.events, r.walkingBouts, r.distanceM);
-  r.summary = summary.summary;
-  r.symmetry = summary.symmetry;
-  r.walkingSpeedMS = summary.walkingSpeedMS;
-  r.cadenceStepsMin = summary.cadenceStepsMin;
+  flagStrides(r, sensorFlags, p);
+  const bool shortCalibration = !sensors.standingFound || sensors.standingS < p.preferredStandingS;
+  confirmImpossible(r, shortCalibration, p);
+  summariseAgain(r);
   checkDistance(r, p, notes);
   checkTime(r, p, notes);
+  // Walk figures that disagree doubt the strides too: an impossible value is then confirmed.
+  const bool figuresDisagree = std::any_of(notes.begin(), notes.end(), [](const QualityNote& n) {
+    return n.flag == kQualityDistanceMismatch || n.flag == kQualityTimeMismatch;
+  });
+  if (figuresDisagree && !shortCalibration) {
+    confirmImpossible(r, true, p);
+    summariseAgain(r);
+  }
   checkSpeed(r, p, notes);
   std::stable_sort(notes.begin(), notes.end(),
                    [](const QualityNote& a, const QualityNote& b) { return a.flag < b.flag; });

@@ -35,7 +35,7 @@ struct PlausibilityParams {
   // The detector's own scale: below 0.2 the swing or its trough is hardly there. Such strides
   // stay in the summary (10-25 % of the real walks' events rate below it, their strides' values
   // are not off for that), but the flag confirms an impossible value on the same stride.
-  double minEventConfidence = 0.2;
+  double minEventConfidence = 0.2; // applied to the stride's two foot strikes
   // -- corroboration of the impossible values (issue 15) --
   double preferredStandingS = 5.0; // the guide asks for 5 s of standing: shorter is a short calibration
   double maxStrideSideRatio = 1.3; // both feet travel the same distance: a stride 30 % off the other leg's disagrees

@@ -7,3 +7,4 @@ gt_add_test(NAME test_events_real SOURCES test_events_real.cpp LIBS gt_eval gt_s
 gt_add_test(NAME test_spatial SOURCES test_spatial.cpp LIBS gt_gait LABELS unit gait)
 gt_add_test(NAME test_stages SOURCES test_stages.cpp LIBS gt_gait LABELS unit gait)
 gt_add_test(NAME test_pipeline SOURCES test_pipeline.cpp LIBS gt_gait gt_sim gt_eval LABELS gait sim TIMEOUT 600)
+gt_add_test(NAME test_plausibility SOURCES test_plausibility.cpp LIBS gt_io gt_gait LABELS gait TIMEOUT 600)
