@@ -94,6 +94,9 @@ gt::AnalysisResult fullResult() {
   r.turns = {{12.0, 179.9, 1.5}, {20.0, -90.0, gt::kNaN}};
   r.warnings = {"gap of 9 samples (0.090 s) at 5.100 s", "quotes \" and \\ back\nslash, tab\t, bell \x07",
                 "UTF-8: Gehgeschwindigkeit \xC3\xBC \xE2\x86\x92 \xF0\x9F\x9A\xB6", ""};
+  r.qualityNotes = {{gt::kQualityTimeMismatch, "walking time 3605.0 s but the strides last 48.1 s"},
+                    {gt::kQualitySwappedSensors, "the left shank swings less than the left thigh"}};
+  r.quality = gt::kQualityTimeMismatch | gt::kQualitySwappedSensors;
   return r;
 }
 
@@ -229,6 +232,12 @@ private slots:
       CHECK_SAME(b.turns[i].durationS, a.turns[i].durationS);
     }
     QCOMPARE(b.warnings, a.warnings);
+    QCOMPARE(b.quality, a.quality);
+    QCOMPARE(b.qualityNotes.size(), a.qualityNotes.size());
+    for (std::size_t i = 0; i < a.qualityNotes.size(); ++i) {
+      QCOMPARE(b.qualityNotes[i].flag, a.qualityNotes[i].flag);
+      QCOMPARE(b.qualityNotes[i].cause, a.qualityNotes[i].cause);
+    }
     QVERIFY(b.poses.empty());
   }
   void names_followTheSchema() {
@@ -348,6 +357,24 @@ private slots:
     const gt::io::ParseError e = parseError(bad);
     QVERIFY2(e.message.find("'confidence' must be from 0 to 1") != std::string::npos, e.what());
     QCOMPARE(e.line, where(bad, "1.5").first);
+  }
+  // Analyses stored before the plausibility checks lack the walk's quality: they read as
+  // unchecked; an unknown flag there is refused like one on a stride.
+  void walkQuality_isOptionalAndChecked() {
+    const std::string text = written(fullResult());
+    const std::size_t at = text.find("\"quality\": [\n    {");
+    QVERIFY2(at != std::string::npos, "the walk's quality is written");
+    std::string old = text;
+    const std::size_t comma = old.rfind(',', at), close = old.find("\n  ]", at);
+    old.erase(comma, close + 4 - comma);
+    const gt::AnalysisResult b = gt::io::parseAnalysisJson(old, "old.json", nullptr);
+    QCOMPARE(b.quality, 0u);
+    QVERIFY(b.qualityNotes.empty());
+    std::string bad = text;
+    const std::string flag = "\"flag\": \"time_mismatch\"";
+    bad.replace(bad.find(flag), flag.size(), "\"flag\": \"clock_wrong\"");
+    const gt::io::ParseError e = parseError(bad);
+    QVERIFY2(e.message.find("unknown quality flag") != std::string::npos, e.what());
   }
   void newerSchema_isRefused() {
     std::string text = written(fullResult());
