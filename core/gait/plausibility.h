@@ -47,9 +47,11 @@ struct PlausibilityParams {
   double minWalkingSpeedMS = 0.05;   // the walk as a whole: slower than any recorded pathological gait
   double maxWalkingSpeedMS = 2.5;    // faster than the fastest comfortable-to-brisk adult walking
   // -- placement and units (issue 14 item 4) --
-  double minStandingForceG = 0.8;    // standing still, each accelerometer measures gravity: 1 g
-  double maxStandingForceG = 1.25;   // beyond +-20-25 %: a wrong unit (x9.81) or an uncalibrated sensor
-  double minShankToThighSwing = 1.0; // the shank swings faster than the thigh in every gait (rms rate ratio)
+  double minStandingForceG = 0.8;  // standing still, each accelerometer measures gravity: 1 g
+  double maxStandingForceG = 1.25; // beyond +-20-25 %: a wrong unit (x9.81) or an uncalibrated sensor
+  // The shank swings faster than the thigh in every gait (rms rate ratio 1.0-1.9 on the shared
+  // walks, 1.0 for the walker in knee braces; a swapped leg shows the inverse, 0.5-0.8).
+  double minShankToThighSwing = 0.9;
 };
 
 // One row of the table: what is checked, against which parameter, and why.
