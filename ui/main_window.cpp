@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/main_window.h"
 
+#include "core/clinical/wording.h"
 #include "core/io/version.h"
 #include "ui/analysis_runner.h"
 #include "ui/app_paths.h"
@@ -338,10 +339,15 @@ void MainWindow::onLoaded(const std::shared_ptr<LoadedAnalysis>& loaded) {
                        .arg(model_->title())
                        .arg(model_->endS() - model_->startS(), 0, 'f', 1)
                        .arg(r.strides.size()));
+  // One clear line when a plausibility check flagged anything (issue 10 item 3, issue 15).
+  const QString flagged = QString::fromStdString(clinical::plausibilityHeadline(r));
   if (r.poses.empty()) {
     messages_->show(MessageBar::Kind::Error,
                     tr("%1 holds no walk that could be analysed. Record again: stand still for 5 s, then walk.")
                         .arg(model_->title()));
+  } else if (!flagged.isEmpty()) {
+    messages_->show(r.quality != 0 ? MessageBar::Kind::Error : MessageBar::Kind::Notice,
+                    loaded->storeNotice.isEmpty() ? flagged : flagged + QLatin1Char(' ') + loaded->storeNotice);
   } else if (!loaded->storeNotice.isEmpty()) {
     messages_->show(MessageBar::Kind::Notice, loaded->storeNotice);
   } else {

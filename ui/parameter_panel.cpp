@@ -290,14 +290,35 @@ void ParameterPanel::rebuild() {
   }
 
   section(tr("Whole walk"));
+  // A walk-level plausibility flag: the figure stays visible, marked, and is judged against no norm.
+  const bool trusted = clinical::walkFiguresTrusted(r);
+  auto untrusted = [&](int row, const QString& text) {
+    QTableWidgetItem* item = table_->item(row, kFirst);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    item->setData(kUnbrokenRole, text);
+    item->setText(text + tr(" (not trusted)"));
+    item->setForeground(outOfRangeColour());
+    QStringList causes;
+    for (const QualityNote& n : r.qualityNotes) causes << QString::fromStdString(n.cause);
+    item->setToolTip(causes.join(QLatin1Char('\n')));
+  };
   {
     const int row = addRow(tr("Walking speed (m/s)"));
     const clinical::Norm norm = clinical::walkingSpeedNorm();
-    setValue(row, kFirst, number(speed, 2), speed, norm);
+    if (trusted) {
+      setValue(row, kFirst, number(speed, 2), speed, norm);
+    } else {
+      untrusted(row, number(speed, 2));
+    }
     setNorm(row, norm);
   }
-  setValue(addRow(tr("Cadence (steps/min)")), kFirst, number(r.cadenceStepsMin, 0), r.cadenceStepsMin, std::nullopt);
-  setValue(addRow(tr("Distance (m)")), kFirst, number(r.distanceM, 1), r.distanceM, std::nullopt);
+  if (trusted) {
+    setValue(addRow(tr("Cadence (steps/min)")), kFirst, number(r.cadenceStepsMin, 0), r.cadenceStepsMin, std::nullopt);
+    setValue(addRow(tr("Distance (m)")), kFirst, number(r.distanceM, 1), r.distanceM, std::nullopt);
+  } else {
+    untrusted(addRow(tr("Cadence (steps/min)")), number(r.cadenceStepsMin, 0));
+    untrusted(addRow(tr("Distance (m)")), number(r.distanceM, 1));
+  }
   if (const auto walk = clinical::longWalk(r); walk && std::isfinite(walk->sixMinuteDistanceM)) {
     const int row = addRow(tr("Distance in six minutes (m)"));
     const clinical::Norm norm = clinical::sixMinuteWalkNorm();
@@ -318,8 +339,8 @@ void ParameterPanel::rebuild() {
   QStringList notes;
   notes << tr("Symmetry: 100 \u00D7 |left \u2212 right| / their mean (Eq. 17); %1 (%2).")
                .arg(clinicalText(clinical::symmetryNorm().text), clinicalText(clinical::symmetryNorm().source));
-  notes << tr("Means leave out strides in turns, with gaps or sensor problems, with irregular timing, and the first "
-              "and last of each walk (hollow in the trends).");
+  notes << tr("Means leave out strides in turns, with gaps or sensor problems, with irregular timing, the first "
+              "and last of each walk, and those with implausible values (hollow in the trends).");
   for (const std::string& line : clinical::qualitySummary(r)) notes << clinicalText(line).toHtmlEscaped();
   for (const std::string& w : r.warnings) notes << QString::fromStdString(w).toHtmlEscaped();
   QString html = QStringLiteral("<ul style=\"margin-left:0px; -qt-list-indent:1\">");

@@ -22,6 +22,17 @@ QStringList qualityDescriptions(std::uint32_t flags) {
   if (flags & kQualityProvisionalLengths) out << tr("leg lengths not settled yet");
   if (flags & kQualityIrregularTiming) out << tr("irregular timing: a stop, stumble or start");
   if (flags & kQualityGaitStartStop) out << tr("first or last stride of a walk");
+  if (flags & kQualityLongStride) out << tr("stride longer than 2.5 leg lengths");
+  if (flags & kQualityNegativeStep) out << tr("negative step: the foot ended behind the other");
+  if (flags & kQualityKneeRange) out << tr("knee range above 90 deg");
+  if (flags & kQualityKneeHyperextension) out << tr("knee hyperextended beyond 15 deg at foot strike");
+  if (flags & kQualitySpeedRange) out << tr("speed outside the human range");
+  if (flags & kQualityCycleRange) out << tr("cycle time outside the human range");
+  if (flags & kQualityWeakEvent) out << tr("weak foot strike signature: timing less certain");
+  if (flags & kQualityImplausible)
+    out << tr("impossible value confirmed by another check (short calibration, other leg, another flag)");
+  if (flags & kQualityAccUnit) out << tr("accelerometer does not read 1 g standing: wrong unit?");
+  if (flags & kQualitySwappedSensors) out << tr("thigh and shank sensors look swapped");
   return out;
 }
 

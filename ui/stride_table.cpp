@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/stride_table.h"
 
+#include "core/gait/result.h"
 #include "ui/colours.h"
 #include "ui/playback_controller.h"
 #include "ui/quality_text.h"
@@ -34,6 +35,18 @@ enum Column {
   kQuality,
   kColumns
 };
+
+// The plausibility flags that doubt the value a column shows.
+std::uint32_t flagsOfColumn(int column) {
+  switch (column) {
+  case kCycle: return kQualityCycleRange;
+  case kStride: return kQualityLongStride;
+  case kStep: return kQualityNegativeStep;
+  case kKneeRom: return kQualityKneeRange;
+  case kSpeed: return kQualitySpeedRange;
+  default: return 0;
+  }
+}
 
 QString number(double v, int decimals) {
   return std::isfinite(v) ? QLocale().toString(v, 'f', decimals) : QStringLiteral("-");
@@ -79,6 +92,13 @@ QVariant StrideTableModel::data(const QModelIndex& index, int role) const {
     return c;
   }
   if (role == Qt::ForegroundRole && index.column() == kSide) return sideColour(s.side).darker(130);
+  // The value a plausibility check doubts, marked where it stands (its reason is in Quality).
+  if ((role == Qt::ForegroundRole || role == Qt::ToolTipRole) && index.column() != kQuality) {
+    const std::uint32_t own = flagsOfColumn(index.column()) & s.quality;
+    if (own != 0)
+      return role == Qt::ForegroundRole ? QVariant(outOfRangeColour())
+                                        : QVariant(qualityDescriptions(own).join(QLatin1Char('\n')));
+  }
   if (role == Qt::TextAlignmentRole) {
     return index.column() >= kStart && index.column() < kQuality ? QVariant(Qt::AlignRight | Qt::AlignVCenter)
                                                                  : QVariant(Qt::AlignLeft | Qt::AlignVCenter);

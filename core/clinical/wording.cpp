@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/clinical/wording.h"
+#include "core/gait/plausibility.h"
 
 #include <cmath>
 #include <cstdio>
@@ -26,12 +27,24 @@ std::string_view qualityFlagWords(std::uint32_t flag) {
   case kQualityProvisionalLengths: return "used limb lengths that were not yet estimated from the walk";
   case kQualityIrregularTiming: return "had a cycle time far from their neighbours (a stop, a stumble)";
   case kQualityGaitStartStop: return "were the first or last of a walk (starting or stopping)";
+  case kQualityLongStride: return "were longer than 2.5 leg lengths (impossible in walking)";
+  case kQualityNegativeStep: return "had a negative step length (the foot ended behind the other)";
+  case kQualityKneeRange: return "had a knee range of motion above 90 deg";
+  case kQualityKneeHyperextension: return "had the knee hyperextended beyond 15 deg at foot strike";
+  case kQualitySpeedRange: return "had a speed outside the human range (left out of the averages)";
+  case kQualityCycleRange: return "had a cycle time outside the human range (left out of the averages)";
+  case kQualityWeakEvent: return "had a foot strike with a weak signature (its timing is less certain)";
+  case kQualityImplausible: return "had an impossible value that another check confirms (left out of the averages)";
+  case kQualityAccUnit: return "came from an accelerometer whose standing reading is not 1 g (left out)";
+  case kQualitySwappedSensors: return "came from a leg whose thigh and shank sensors look swapped (left out)";
   default: return "carried an unknown flag";
   }
 }
 
 std::vector<std::string> qualitySummary(const AnalysisResult& r) {
   std::vector<std::string> lines;
+  // The walk's own flags first: they say the walk's figures are not trusted, and why.
+  for (const QualityNote& note : r.qualityNotes) lines.push_back("Not trusted: " + note.cause + ".");
   const std::string total = std::to_string(r.strides.size());
   for (std::uint32_t bit = 1; bit & kAllQualityFlags; bit <<= 1) {
     std::size_t n = 0;
@@ -41,6 +54,34 @@ std::vector<std::string> qualitySummary(const AnalysisResult& r) {
                     std::string(qualityFlagWords(bit)) + ".");
   }
   return lines;
+}
+
+std::string plausibilityHeadline(const AnalysisResult& r) {
+  std::size_t out = 0, kept = 0;
+  for (const Stride& s : r.strides) {
+    if (s.quality &
+        (kQualityImplausible | kQualitySpeedRange | kQualityCycleRange | kQualityAccUnit | kQualitySwappedSensors)) {
+      ++out;
+    } else if (s.quality & kImpossibleValueFlags) {
+      ++kept;
+    }
+  }
+  std::string line;
+  if (!r.qualityNotes.empty()) {
+    line = "Not trusted: " + r.qualityNotes.front().cause;
+    if (r.qualityNotes.size() > 1) line += " (and " + std::to_string(r.qualityNotes.size() - 1) + " more)";
+    line += ".";
+  }
+  if (out > 0)
+    line += (line.empty() ? "" : " ") + std::to_string(out) +
+            (out == 1 ? " stride has implausible values and is" : " strides have implausible values and are") +
+            " left out of the averages (the stride table says why).";
+  if (kept > 0)
+    line +=
+        (line.empty() ? "" : " ") + std::to_string(kept) +
+        (kept == 1 ? " stride has a value" : " strides have values") +
+        " beyond the physical limits that nothing else doubts, kept as possibly real (the stride table says which).";
+  return line;
 }
 
 std::string_view sourceWords(ValueSource source) {

@@ -13,9 +13,16 @@ namespace gt::clinical {
 // One flag (a single bit of gt::QualityFlag) as a phrase: "in a turn".
 std::string_view qualityFlagWords(std::uint32_t flag);
 
-// One line per flag that occurs: "4 of 38 strides were in a turn: ...". Empty when none is
-// flagged.
+// One line per walk-level flag with its cause ("Not trusted: ..."), then one line per stride
+// flag that occurs: "4 of 38 strides were in a turn: ...". Empty when none is flagged.
 std::vector<std::string> qualitySummary(const AnalysisResult& result);
+
+// The walk's distance, speed and cadence are not trusted (a walk-level plausibility flag).
+inline bool walkFiguresTrusted(const AnalysisResult& result) { return result.quality == 0; }
+
+// One line for the top of a window or page when a plausibility check flagged anything: the
+// walk's first cause, or how many strides hold implausible values. Empty when nothing did.
+std::string plausibilityHeadline(const AnalysisResult& result);
 
 // "estimated from this walk", "entered by the clinician", ...
 std::string_view sourceWords(ValueSource source);

@@ -184,19 +184,33 @@ void summarySection(Canvas& c, const Context& ctx) {
     rows.push_back(row);
   }
   const Norm speed = walkingSpeedNorm();
-  rows.push_back({Cell{QStringLiteral("Walking speed (m/s)")},
-                  judged(number(r.walkingSpeedMS, 2), speed, r.walkingSpeedMS, 2), Cell{qs(speed.text)},
-                  Cell{qs(speed.source), false, kFaint}});
-  rows.back()[1].span = 3;
-  rows.push_back({Cell{QStringLiteral("Cadence (steps/min)")}, Cell{number(r.cadenceStepsMin, 1), false, kInk, 3},
-                  Cell{QStringLiteral("no sourced norm"), false, kFaint}, Cell{}});
+  // A walk-level plausibility flag: the figure is printed with the flag, judged against no norm.
+  const bool trusted = walkFiguresTrusted(r);
+  QStringList flagNames;
+  for (const QualityNote& n : r.qualityNotes) flagNames << qs(qualityFlagNames(n.flag).front());
+  auto walkFigure = [&](double v, int decimals) {
+    return Cell{number(v, decimals) + QStringLiteral(" not trusted (") + flagNames.join(QStringLiteral(", ")) + ")",
+                true, kInk, 3};
+  };
   rows.push_back(
-      {Cell{QStringLiteral("Distance (m)")}, Cell{number(r.distanceM, 1), false, kInk, 3}, Cell{QString()}, Cell{}});
+      {Cell{QStringLiteral("Walking speed (m/s)")},
+       trusted ? judged(number(r.walkingSpeedMS, 2), speed, r.walkingSpeedMS, 2) : walkFigure(r.walkingSpeedMS, 2),
+       Cell{qs(speed.text)}, Cell{qs(speed.source), false, kFaint}});
+  rows.back()[1].span = 3;
+  rows.push_back({Cell{QStringLiteral("Cadence (steps/min)")},
+                  trusted ? Cell{number(r.cadenceStepsMin, 1), false, kInk, 3} : walkFigure(r.cadenceStepsMin, 1),
+                  Cell{QStringLiteral("no sourced norm"), false, kFaint}, Cell{}});
+  rows.push_back({Cell{QStringLiteral("Distance (m)")},
+                  trusted ? Cell{number(r.distanceM, 1), false, kInk, 3} : walkFigure(r.distanceM, 1), Cell{QString()},
+                  Cell{}});
+  const std::string headline = plausibilityHeadline(r);
+  if (!headline.empty()) c.paragraph(qs(headline), c.fonts().body, 4.0);
   drawTable(c, widths, header, rows, c.fonts().body);
   const Norm sym = symmetryNorm();
   c.paragraph(
-      QStringLiteral("Mean \u00B1 SD over the n strides without a turn, a gap, a sensor fault, irregular timing "
-                     "or a start or stop (all strides when none is clean). \u25BC/\u25B2: "
+      QStringLiteral("Mean \u00B1 SD over the n strides without a turn, a gap, a sensor fault, irregular timing, "
+                     "a start or stop or an implausible value (all but the implausible strides when none is "
+                     "clean). \u25BC/\u25B2: "
                      "outside the normal range. Symmetry index (Eq. 17): 100 |L - R| / (0.5 (L + R)) of the "
                      "means; ") +
           qs(sym.text) + QStringLiteral(" (") + qs(sym.source) + ").",

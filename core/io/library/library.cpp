@@ -243,7 +243,10 @@ void Library::index(const std::string& file, std::int64_t size, std::int64_t mti
       const std::pair<const char*, double> scalars[] = {{"walking_speed_m_s", r.walkingSpeedMS},
                                                         {"cadence_steps_min", r.cadenceStepsMin},
                                                         {"distance_m", r.distanceM}};
-      for (const auto& [key, v] : scalars) values.push_back({key, "both", gt::Stat{v, gt::kNaN, gt::kNaN, 1}});
+      // A walk-level plausibility flag: the walk's figures stay out of the trends (issue 10 item 3).
+      if (r.quality == 0) {
+        for (const auto& [key, v] : scalars) values.push_back({key, "both", gt::Stat{v, gt::kNaN, gt::kNaN, 1}});
+      }
     } catch (const ParseError&) {
       values.clear();
     }
