@@ -10,6 +10,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cstring>
 #include <sys/stat.h>
 
 namespace {
@@ -80,6 +81,27 @@ private slots:
     QVERIFY(r.out.contains("gap of 20 samples"));
     QVERIFY(gt::io::readFile(kinematics.toStdString()).rfind("time_s,left_thigh_qw,", 0) == 0);
   }
+  // Issue 14 item 4: the demo walk with its thigh and shank columns swapped warns, naming the
+  // likely cause, and says its figures are not trusted.
+  void swappedColumns_warnOneLineNamingTheCause() {
+    QTemporaryDir dir;
+    std::string text = gt::io::readFile(std::string(GT_SOURCE_DIR) + "/resources/demo/demo-normal.csv");
+    const std::size_t header = text.find("time_s,");
+    std::string line = text.substr(header, text.find('\n', header) - header);
+    for (const auto& [a, b] : {std::pair{"left_thigh", "LT"}, {"left_shank", "left_thigh"}, {"LT", "left_shank"}}) {
+      for (std::size_t p = 0; (p = line.find(a, p)) != std::string::npos; p += std::strlen(b))
+        line.replace(p, std::strlen(a), b);
+    }
+    text.replace(header, line.size(), line);
+    const Run r = run({"analyze", write(dir, "swapped.csv", text)});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("(not trusted: see below)"), qPrintable(r.out));
+    const QStringList lines = r.out.split('\n').filter("warning: swapped_sensors: ");
+    QCOMPARE(lines.size(), 1);
+    QVERIFY2(lines[0].contains("left thigh") && lines[0].contains("thigh and shank sensors swapped"),
+             qPrintable(lines[0]));
+  }
+
   void badCsv_isOneLineNamingFileLineColumn_exit1() {
     QTemporaryDir dir;
     std::string text = stillRecording();

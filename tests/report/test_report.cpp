@@ -107,6 +107,24 @@ private slots:
     QVERIFY(!text.contains("Change since"));
   }
 
+  // Issue 10 item 3 and issue 15: a walk-level flag prints beside the walk's figures, which are
+  // then judged against no norm; an implausible stride's value stays out of the summary.
+  void plausibilityFlags_printedBesideTheFiguresAndOutOfTheSummary() {
+    gt::AnalysisResult r = gt::test::makeWalk(normalWalk());
+    r.qualityNotes = {{gt::kQualityTimeMismatch, "walking time 3640.0 s but the strides last 40.0 s"}};
+    r.quality = gt::kQualityTimeMismatch;
+    r.walkingSpeedMS = 0.013; // issue 14's hour-long gap: shown as "low" before the flag
+    QTemporaryDir dir;
+    const QString path = dir.filePath("flagged.pdf");
+    gt::report::writeReportPdf(path.toStdString(), {header("2026-03-01"), &r}, nullptr, options(Paper::A4));
+    const QString text = gt::test::pdfText(path);
+    const QString speed = gt::test::lineWith(text, "Walking speed (m/s)");
+    QVERIFY2(speed.contains("not trusted (time_mismatch)"), qPrintable(speed));
+    QVERIFY2(!speed.contains(QString::fromUtf8("\u25BC low")), qPrintable(speed));
+    QVERIFY(gt::test::lineWith(text, "Distance (m)").contains("not trusted"));
+    QVERIFY(text.contains("Not trusted: walking time 3640.0 s but the strides last 40.0 s"));
+  }
+
   void hemiplegicLongWalkAgainstAnEarlierSession_onLetter() {
     const gt::AnalysisResult earlier = gt::test::makeWalk(normalWalk());
     const gt::AnalysisResult now = gt::test::makeWalk(hemiplegicWalk());
