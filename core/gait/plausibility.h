@@ -37,7 +37,9 @@ struct PlausibilityParams {
   // are not off for that), but the flag confirms an impossible value on the same stride.
   double minEventConfidence = 0.2; // applied to the stride's two foot strikes
   // -- corroboration of the impossible values (issue 15) --
-  double preferredStandingS = 5.0; // the guide asks for 5 s of standing: shorter is a short calibration
+  // The guide asks for 5 s of standing; the detector trims the onset margins, so a 5 s stand
+  // measures 4.8-4.9 s. Shorter than this is a short calibration.
+  double preferredStandingS = 4.5;
   double maxStrideSideRatio = 1.3; // both feet travel the same distance: a stride 30 % off the other leg's disagrees
   // -- the walk's figures must agree with each other (issue 10 item 3) --
   double maxDistanceMismatch = 0.35; // relative: distance, strides' progression, cadence x step x time

@@ -452,6 +452,50 @@ private slots:
 
   // Last: it replaces the demo. With the affected side entered, the parameters compare the
   // affected side against the sound side.
+  // Issue 10 item 3, issue 14 item 4, issue 15: the demo with the left thigh and shank columns
+  // swapped says so in one line at the top, and each left stride names its reason.
+  void swappedSensors_oneLineAtTheTopAndTheReasonPerStride() {
+    QTemporaryDir dir;
+    QFile demo(test::demoPath());
+    QVERIFY(demo.open(QIODevice::ReadOnly));
+    QString text = QString::fromUtf8(demo.readAll());
+    const qsizetype header = text.indexOf(QStringLiteral("time_s,"));
+    QString line = text.mid(header, text.indexOf(QLatin1Char('\n'), header) - header);
+    const QString swapped = QString(line)
+                                .replace(QStringLiteral("left_thigh"), QStringLiteral("LT"))
+                                .replace(QStringLiteral("left_shank"), QStringLiteral("left_thigh"))
+                                .replace(QStringLiteral("LT"), QStringLiteral("left_shank"));
+    text.replace(header, line.size(), swapped);
+    const QString path = dir.filePath(QStringLiteral("swapped.csv"));
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(text.toUtf8());
+    out.close();
+    QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
+    w_->openFile(path);
+    QVERIFY(loaded.wait(60000));
+    QVERIFY(w_->messages()->isVisible());
+    QCOMPARE(w_->messages()->kind(), MessageBar::Kind::Error);
+    QVERIFY2(w_->messages()->text().contains(QStringLiteral("thigh and shank sensors swapped")),
+             qPrintable(w_->messages()->text()));
+    const QAbstractItemModel* table = w_->strides()->view()->model();
+    const int quality = table->columnCount() - 1;
+    int leftRows = 0;
+    for (int row = 0; row < table->rowCount(); ++row) {
+      if (model_->result().strides[static_cast<std::size_t>(row)].side != Side::Left) continue;
+      ++leftRows;
+      const QString reason = table->index(row, quality).data().toString();
+      QVERIFY2(reason.contains(QStringLiteral("not in means")) && reason.contains(QStringLiteral("swapped")),
+               qPrintable(reason));
+    }
+    QVERIFY(leftRows > 0);
+    // The walk's figures are marked in the parameter panel, not judged.
+    const QList<QTableWidgetItem*> speed =
+        w_->parameters()->table()->findItems(QStringLiteral("Walking speed"), Qt::MatchStartsWith);
+    QCOMPARE(speed.size(), 1);
+    QVERIFY(w_->parameters()->table()->item(speed[0]->row(), 1)->text().contains(QStringLiteral("not trusted")));
+  }
+
   void hemiplegicDemo_withTheAffectedSide() {
     QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
     w_->openFile(test::demoPath(QStringLiteral("demo-hemiplegic.csv")));
