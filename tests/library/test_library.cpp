@@ -145,6 +145,29 @@ private slots:
     QCOMPARE(speed[1].mean, 1.1);
   }
 
+  // Issue 10 item 3: a walk whose figures a plausibility check doubts stays out of the trend of
+  // those figures (a trend must not show a clock jump as a slower patient).
+  void flaggedWalkFigures_stayOutOfTheTrend() {
+    Fixture f;
+    Library lib(f.folder);
+    makeSession(f.folder, f.csv, "omar-2.gts", "P-0002", "Omar Haddad", "2026-05-01T09:00", "week 6", 1.1);
+    gt::test::SyntheticWalk w;
+    w.speedMS = 0.7;
+    gt::AnalysisResult r = gt::test::makeWalk(w);
+    r.walkingSpeedMS = 0.013;
+    r.qualityNotes = {{gt::kQualityTimeMismatch, "walking time 3640.0 s but the strides last 40.0 s"}};
+    r.quality = gt::kQualityTimeMismatch;
+    std::ostringstream json;
+    gt::io::writeAnalysisJson(r, {"gaittracker test", "omar.gts", {}}, json);
+    gt::io::session::storeAnalysis(f.folder + "/omar.gts", "gaittracker test", json.str());
+    lib.refresh();
+    const auto speed = lib.trend("P-0002", "walking_speed_m_s", "both");
+    QCOMPARE(speed.size(), std::size_t(1));
+    QCOMPARE(speed[0].mean, 1.1);
+    // The strides' own values, which the summary vouched for, still count.
+    QCOMPARE(lib.trend("P-0002", "stride_length_m", "left").size(), std::size_t(2));
+  }
+
   void trend_perSideOverThePatientsSessions() {
     Fixture f;
     Library lib(f.folder);
