@@ -180,7 +180,8 @@ void cleaningFields(Table& t) {
   Group<S>(t.fields, t.groups, "cleaning", "CleaningParams", &PipelineParams::cleaning)
       .number(GT_MEMBER(preferredStandingS), "s", "standing still asked for at the start (the paper's 5 s)")
       .number(GT_MEMBER(minStandingS), "s", "standing shorter than this still calibrates, with a warning")
-      .number(GT_MEMBER(standingToleranceS), "s", "a standing this much shorter than the one asked for still counts as it")
+      .number(GT_MEMBER(standingToleranceS), "s",
+              "a standing this much shorter than the one asked for still counts as it")
       .number(GT_MEMBER(stillWindowS), "s", "window over which stillness is judged")
       .number(GT_MEMBER(stillGyrSdRadS), "rad/s", "still: the window's angular-rate SD below this on every axis")
       .number(GT_MEMBER(stillAccSdMs2), "m/s^2", "still: the window's acceleration SD below this on every axis")
@@ -310,7 +311,38 @@ void boutsFields(Table& t) {
   Group<S>(t.fields, t.groups, "bouts", "BoutParams", &PipelineParams::bouts)
       .number(GT_MEMBER(maxGapCycles), "cycles", "a gap in the samples longer than this many gait cycles splits a bout")
       .number(GT_MEMBER(maxStopS), "s", "not walking for longer than this splits a bout")
-      .number(GT_MEMBER(fallbackCycleS), "s", "the gait cycle the gap rule uses when the recording's cannot be estimated");
+      .number(GT_MEMBER(fallbackCycleS), "s",
+              "the gait cycle the gap rule uses when the recording's cannot be estimated");
+}
+
+void plausibilityFields(Table& t) {
+  using S = PlausibilityParams;
+  Group<S>(t.fields, t.groups, "plausibility", "PlausibilityParams", &PipelineParams::plausibility)
+      .number(GT_MEMBER(maxStrideLegLengths), "1",
+              "a stride longer than this many leg lengths (thigh + shank) is impossible")
+      .number(GT_MEMBER(minStepLengthM), "m", "a step shorter than this (ending behind the other foot) is impossible")
+      .number(GT_MEMBER(maxKneeRomDeg), "deg", "a knee range over a stride above this is impossible")
+      .number(GT_MEMBER(minKneeAtFootStrikeDeg), "deg",
+              "a knee at foot strike below this (hyperextension) is impossible")
+      .number(GT_MEMBER(minStrideSpeedMS), "m/s", "a stride slower than this is outside the human range")
+      .number(GT_MEMBER(maxStrideSpeedMS), "m/s", "a stride faster than this is outside the human range")
+      .number(GT_MEMBER(minCycleTimeS), "s", "a stride cycle shorter than this is outside the human range")
+      .number(GT_MEMBER(maxCycleTimeS), "s", "a stride cycle longer than this is outside the human range")
+      .number(GT_MEMBER(minEventConfidence), "1", "a foot strike rated below this makes its stride a weak_event")
+      .number(GT_MEMBER(maxStrideSideRatio), "1",
+              "a stride this many times longer or shorter than the other leg's median disagrees")
+      .number(GT_MEMBER(maxDistanceMismatch), "1",
+              "relative disagreement allowed between distance, strides' progression and cadence x step x time")
+      .number(GT_MEMBER(distanceSlackStrides), "1", "absolute slack of that comparison, in median strides")
+      .number(GT_MEMBER(maxTimeMismatch), "1",
+              "relative disagreement allowed between walking time and the strides' cycle times")
+      .number(GT_MEMBER(timeSlackCycles), "cycles", "absolute slack of that comparison, in typical cycles")
+      .number(GT_MEMBER(minWalkingSpeedMS), "m/s", "a walk slower than this is implausible")
+      .number(GT_MEMBER(maxWalkingSpeedMS), "m/s", "a walk faster than this is implausible")
+      .number(GT_MEMBER(minStandingForceG), "1", "standing specific force below this many g: a wrong unit or sensor")
+      .number(GT_MEMBER(maxStandingForceG), "1", "standing specific force above this many g: a wrong unit or sensor")
+      .number(GT_MEMBER(minShankToThighSwing), "1",
+              "a shank turning slower than this share of its thigh's rate: sensors swapped");
 }
 
 void subjectFields(Table& t) {
@@ -332,6 +364,7 @@ Table::Table() {
   eventsFields(*this);
   spatialFields(*this);
   boutsFields(*this);
+  plausibilityFields(*this);
   subjectFields(*this);
 }
 

@@ -9,6 +9,7 @@
 #include "core/gait/cleaning.h"
 #include "core/gait/events.h"
 #include "core/gait/orientation.h"
+#include "core/gait/plausibility.h"
 #include "core/gait/result.h"
 #include "core/gait/spatial.h"
 
@@ -28,6 +29,7 @@ struct PipelineParams {
   EventParams events;
   SpatialParams spatial;
   BoutParams bouts;
+  PlausibilityParams plausibility;
   SubjectInfo subject;
 
   // The paper's method as written, stage by stage, for the ablation benchmark.

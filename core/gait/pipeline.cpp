@@ -9,6 +9,7 @@
 #include "core/gait/lengths.h"
 #include "core/gait/math.h"
 #include "core/gait/parameters.h"
+#include "core/gait/plausibility.h"
 #include "core/gait/skeleton.h"
 #include "core/gait/strides.h"
 #include "core/gait/tracking.h"
@@ -278,7 +279,8 @@ void describeBouts(const WalkingFound& walk, const Calibrated& cal, const Orient
     d.calibration = calibrationOf(cal.segments, b.lastFrame, o.timeS);
     result.bouts.push_back(d);
     if (!d.analysed) {
-      result.warnings.push_back("the walking from " + fixedDecimals(o.timeS[b.firstFrame], 1) + " to " + fixedDecimals(o.timeS[b.lastFrame], 1) +
+      result.warnings.push_back("the walking from " + fixedDecimals(o.timeS[b.firstFrame], 1) + " to " +
+                                fixedDecimals(o.timeS[b.lastFrame], 1) +
                                 " s is not analysed: no standing still before it calibrated the sensors");
     }
   }
@@ -361,6 +363,16 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
     std::vector<Eigen::Vector3f>().swap(o.gyrBiasRadS[s]);
   }
   gaitStages(context, tracked, leverArms, result);
+  // Stage 11: the plausibility table over the finished figures.
+  // The first standing that calibrated: its gravity shows the unit; its length, a short calibration.
+  const auto used = std::find_if(cal.segments.begin(), cal.segments.end(),
+                                 [](const CalibrationSegment& seg) { return seg.standing.found; });
+  const StandingCalibration standing = used != cal.segments.end() ? used->standing : StandingCalibration{};
+  applyPlausibility(result,
+                    gatherSensorEvidence(rec, standing.gravitySensorMs2, standing.found, standing.durationS,
+                                         params.cleaning.preferredStandingS - params.cleaning.standingToleranceS,
+                                         walk.walking),
+                    params.plausibility);
   for (std::size_t k = 0; k < o.n; ++k) result.poses[k].index = rec.frames[k].index;
   report(progress, 1.0, "done");
   return result;

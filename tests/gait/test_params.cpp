@@ -35,9 +35,14 @@ template <class S, class... A> constexpr std::size_t memberCount() {
 // (the test says so when PipelineParams grows).
 const std::map<std::string, std::size_t>& structMemberCounts() {
   static const std::map<std::string, std::size_t> m = {
-      {"CleaningParams", memberCount<CleaningParams>()},   {"OrientationParams", memberCount<OrientationParams>()},
-      {"AlignmentParams", memberCount<AlignmentParams>()}, {"EventParams", memberCount<EventParams>()},
-      {"SpatialParams", memberCount<SpatialParams>()},     {"BoutParams", memberCount<BoutParams>()},     {"SubjectInfo", memberCount<SubjectInfo>()},
+      {"CleaningParams", memberCount<CleaningParams>()},
+      {"OrientationParams", memberCount<OrientationParams>()},
+      {"AlignmentParams", memberCount<AlignmentParams>()},
+      {"EventParams", memberCount<EventParams>()},
+      {"SpatialParams", memberCount<SpatialParams>()},
+      {"BoutParams", memberCount<BoutParams>()},
+      {"PlausibilityParams", memberCount<PlausibilityParams>()},
+      {"SubjectInfo", memberCount<SubjectInfo>()},
   };
   return m;
 }
@@ -48,7 +53,7 @@ std::set<std::string> declaredMembers(const std::string& type) {
   std::set<std::string> names;
   const std::regex member(R"(^\s*(?:[A-Za-z_][\w:<>]*)\s+([a-z]\w*)\s*(?:=[^;]*)?;)");
   for (const char* header : {"alignment.h", "cleaning.h", "events.h", "orientation.h", "result.h", "spatial.h",
-                             "params.h", "streaming.h", "pipeline.h", "bouts.h"}) {
+                             "params.h", "streaming.h", "pipeline.h", "bouts.h", "plausibility.h"}) {
     std::ifstream in(std::string(GT_SOURCE_DIR) + "/core/gait/" + header);
     std::string line;
     bool inside = false;
