@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/gait/calibration.h"
+#include "core/gait/math.h"
 
 #include <algorithm>
 #include <sstream>
@@ -8,13 +9,8 @@ namespace gt {
 
 namespace {
 
-std::string fmt1(double v) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << v;
-  return s.str();
-}
+// One decimal, as every duration in these warnings.
+std::string fmt1(double v) { return fixedDecimals(v, 1); }
 
 // The still stretches of frames [begin, end) in time order, up to and including the first that
 // lasts `enoughS` (the search stops there: the usual recording costs no more than before). The

@@ -269,7 +269,20 @@ SensorEvidence gatherSensorEvidence(const Recording& recording,
   ev.standingS = standingS;
   ev.preferredStandingS = preferredStandingS;
   for (Segment s : kAllSegments) {
-    ev.standingForceG[s] = at(standingGravitySensorMs2, s).norm() / kG;
+    if (standingFound) {
+      ev.standingForceG[s] = at(standingGravitySensorMs2, s).norm() / kG;
+    } else {
+      // No standing calibrated (the recording starts mid-walk, or is not analysed): the unit
+      // still shows in the specific force while the person is not walking (standing, resting),
+      // or failing that in its median over the walk, where the mean of the motion is small.
+      std::vector<double> quiet, all;
+      for (std::size_t k = 0; k < recording.frames.size(); ++k) {
+        const double aMs2 = static_cast<double>(recording.frames[k].imuOf(s).accSensorMs2.norm());
+        all.push_back(aMs2);
+        if (k < walking.size() && !walking[k]) quiet.push_back(aMs2);
+      }
+      ev.standingForceG[s] = median(quiet.size() >= 10 ? quiet : all) / kG;
+    }
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t k = 0; k < recording.frames.size() && k < walking.size(); ++k) {

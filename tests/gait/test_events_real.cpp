@@ -110,6 +110,11 @@ bool stepFound(const AnalysisResult& r, Side side, const FootSwing& s) {
 
 // The analysis reported a step of this leg between loS and hiS as giving no stride.
 bool stepReported(const AnalysisResult& r, Side side, double loS, double hiS) {
+  // A bout with no standing before it is not analysed, and the analysis says so with its reason
+  // (issue 15: never analysed on a guessed calibration): its steps are reported, not missed.
+  for (std::size_t i = 0; i < r.bouts.size() && i < r.walkingBouts.size(); ++i) {
+    if (!r.bouts[i].analysed && r.walkingBouts[i].startS <= hiS && r.walkingBouts[i].endS >= loS) return true;
+  }
   const std::string leg = side == Side::Left ? "left leg: a step at " : "right leg: a step at ";
   for (const std::string& w : r.warnings) {
     if (w.rfind(leg, 0) != 0) continue;
