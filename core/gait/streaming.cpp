@@ -280,18 +280,18 @@ struct StreamingAnalyzer::Impl {
                           [&](Segment s) { return at(standingAttitude, s); }, walking.size(), walking, rate, angle);
     }
     for (Segment seg : kAllSegments) {
-      const auto s = static_cast<std::size_t>(index(seg));
-      refToGlobal[s] = quatAboutZ(-angle[seg]);
+      at(refToGlobal, seg) = quatAboutZ(-angle[seg]);
       // The standing pose is the filters' start; the reference frame began there.
-      standingInv[s] = (refToGlobal[s] * standingAttitude[s]).conjugate();
+      at(standingInv, seg) = (at(refToGlobal, seg) * at(standingAttitude, seg)).conjugate();
       std::vector<double> tw;
       for (std::size_t k = w->begin; k < w->end; ++k)
-        tw.push_back(twistAngleRad(refToGlobal[s] * qRef[s][k] * standingInv[s], Eigen::Vector3d::UnitZ()));
-      twistOffset[s] = circularMeanRad(tw, {});
-      if (!std::isfinite(twistOffset[s])) twistOffset[s] = 0.0;
-      twistPrev[s] = 0.0;
-      twistUnwrapped[s] = 0.0;
-      driftMean[s] = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+        tw.push_back(
+            twistAngleRad(at(refToGlobal, seg) * at(qRef, seg)[k] * at(standingInv, seg), Eigen::Vector3d::UnitZ()));
+      at(twistOffset, seg) = circularMeanRad(tw, {});
+      if (!std::isfinite(at(twistOffset, seg))) at(twistOffset, seg) = 0.0;
+      at(twistPrev, seg) = 0.0;
+      at(twistUnwrapped, seg) = 0.0;
+      at(driftMean, seg) = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
     }
     for (Side side : kBothSides) kneeAxis[side] = kneeAxisFor(at(twistOffset, thighOf(side)));
     headingMean = RunningMean(static_cast<std::size_t>(kDefaultCycleS * rate));
