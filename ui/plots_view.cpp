@@ -147,18 +147,17 @@ PlotsView::PlotsView(SessionModel* model, PlaybackController* playback, QWidget*
   rows->setGridLineVisible(false);
   phases_ = addPane(new ChartPane(tr("Gait phases: stance (dark) and swing (pale)"), model_, playback_, rows, this));
   for (Side side : kBothSides) {
-    const int s = index(side);
     auto* swingUpper = new QLineSeries(phases_);
     auto* swingLower = new QLineSeries(phases_);
-    swingBars_[s] = new QAreaSeries(swingUpper, swingLower);
-    swingBars_[s]->setColor(sideColourLight(side));
-    swingBars_[s]->setBorderColor(sideColourLight(side));
+    gt::at(swingBars_, side) = new QAreaSeries(swingUpper, swingLower);
+    gt::at(swingBars_, side)->setColor(sideColourLight(side));
+    gt::at(swingBars_, side)->setBorderColor(sideColourLight(side));
     auto* stanceUpper = new QLineSeries(phases_);
     auto* stanceLower = new QLineSeries(phases_);
-    stanceBars_[s] = new QAreaSeries(stanceUpper, stanceLower);
-    stanceBars_[s]->setColor(sideColour(side));
-    stanceBars_[s]->setBorderColor(sideColour(side));
-    for (QAreaSeries* a : {swingBars_[s], stanceBars_[s]}) {
+    gt::at(stanceBars_, side) = new QAreaSeries(stanceUpper, stanceLower);
+    gt::at(stanceBars_, side)->setColor(sideColour(side));
+    gt::at(stanceBars_, side)->setBorderColor(sideColour(side));
+    for (QAreaSeries* a : {gt::at(swingBars_, side), gt::at(stanceBars_, side)}) {
       phases_->chart()->addSeries(a);
       a->attachAxis(phases_->timeAxis());
       a->attachAxis(phases_->valueAxis());
@@ -233,7 +232,6 @@ void PlotsView::refill() {
   }
   // Phase bars: rows of height 0.7 centred on 0.5 (right) and 1.5 (left).
   for (Side side : kBothSides) {
-    const int s = index(side);
     const double base = side == Side::Right ? 0.15 : 1.15, top = base + 0.7;
     QList<QPointF> swingTop, swingBase, stanceTop, stanceBase;
     if (model_->hasPoses()) {
@@ -241,7 +239,7 @@ void PlotsView::refill() {
       swingTop = {QPointF(from, top), QPointF(to, top)};
       swingBase = {QPointF(from, base), QPointF(to, base)};
       stanceBase = swingBase;
-      const auto& runs = model_->stanceIntervals()[static_cast<std::size_t>(s)];
+      const auto& runs = gt::at(model_->stanceIntervals(), side);
       auto it = std::lower_bound(runs.begin(), runs.end(), a, [](const Interval& r, double t) { return r.endS < t; });
       stanceTop.append(QPointF(from, base));
       for (; it != runs.end() && it->startS <= b; ++it) {
@@ -250,10 +248,10 @@ void PlotsView::refill() {
       }
       stanceTop.append(QPointF(to, base));
     }
-    swingBars_[s]->upperSeries()->replace(swingTop);
-    swingBars_[s]->lowerSeries()->replace(swingBase);
-    stanceBars_[s]->upperSeries()->replace(stanceTop);
-    stanceBars_[s]->lowerSeries()->replace(stanceBase);
+    gt::at(swingBars_, side)->upperSeries()->replace(swingTop);
+    gt::at(swingBars_, side)->lowerSeries()->replace(swingBase);
+    gt::at(stanceBars_, side)->upperSeries()->replace(stanceTop);
+    gt::at(stanceBars_, side)->lowerSeries()->replace(stanceBase);
   }
 }
 

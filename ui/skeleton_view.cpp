@@ -232,8 +232,8 @@ void SkeletonView::buildScene() {
   gridMajor_ = std::make_unique<LineSet>(root_, QColor(0x80, 0x82, 0x7A), false);
 
   for (Side side : kBothSides) {
-    const int s = index(side);
-    footprints_[s] = std::make_unique<TriangleSet>(root_, translucentMaterial(sideColour(side), 0.45f, root_));
+    gt::at(footprints_, side) =
+        std::make_unique<TriangleSet>(root_, translucentMaterial(sideColour(side), 0.45f, root_));
     Qt3DRender::QMaterial* bone = shadedMaterial(sideColour(side), root_);
     gt::at(segments_, thighOf(side)) = std::make_unique<Rod>(root_, *meshes_, bone, kThighRadiusM);
     gt::at(segments_, shankOf(side)) = std::make_unique<Rod>(root_, *meshes_, bone, kShankRadiusM);
@@ -241,10 +241,11 @@ void SkeletonView::buildScene() {
     for (Joint j : {hipOf(side), kneeOf(side), ankleOf(side)}) {
       joints_[jointIndex(j)] = std::make_unique<Ball>(root_, *meshes_, joint, kJointRadiusM);
     }
-    footMaterial_[s] = translucentMaterial(sideColour(side), kSwingAlpha, root_);
-    feet_[s] = std::make_unique<Block>(root_, *meshes_, footMaterial_[s], kFootSizeM);
-    trails_[s] = std::make_unique<LineSet>(root_, sideColour(side).lighter(130), true);
-    trails_[2 + s] = std::make_unique<LineSet>(root_, sideColour(side).darker(120), true);
+    gt::at(footMaterial_, side) = translucentMaterial(sideColour(side), kSwingAlpha, root_);
+    gt::at(feet_, side) = std::make_unique<Block>(root_, *meshes_, gt::at(footMaterial_, side), kFootSizeM);
+    // trails_ holds the knees' trails, then the ankles' (left, right each).
+    trails_[index(side)] = std::make_unique<LineSet>(root_, sideColour(side).lighter(130), true);
+    trails_[2 + index(side)] = std::make_unique<LineSet>(root_, sideColour(side).darker(120), true);
   }
   pelvis_ = std::make_unique<Rod>(root_, *meshes_, translucentMaterial(modelledColour(), 0.45f, root_), kPelvisRadiusM);
   ghostMaterial_ = translucentMaterial(QColor(0x55, 0x55, 0x55), 0.3f, root_);
@@ -374,20 +375,18 @@ void SkeletonView::rebuildFootprints() {
   std::array<QVector<QVector3D>, 2> tris;
   for (auto& t : footprintTimesS_) t.clear();
   for (const Footprint& f : model_->footprints()) {
-    const int s = index(f.side);
     const QVector3D fwd(-std::sin(f.headingRad), std::cos(f.headingRad), 0.0f);
     const QVector3D right(std::cos(f.headingRad), std::sin(f.headingRad), 0.0f);
     const QVector3D c = f.groundM + kFootprintAheadM * fwd + QVector3D(0, 0, 0.003f);
     const QVector3D a = 0.5f * kFootprintLengthM * fwd, b = 0.5f * kFootprintWidthM * right;
     const QVector3D p0 = c - a - b, p1 = c - a + b, p2 = c + a + b, p3 = c + a - b;
-    tris[s] << p0 << p1 << p2 << p0 << p2 << p3;
-    footprintTimesS_[s].push_back(f.timeS);
-    footprintTimesS_[s].push_back(f.timeS); // two triangles each
+    gt::at(tris, f.side) << p0 << p1 << p2 << p0 << p2 << p3;
+    gt::at(footprintTimesS_, f.side).push_back(f.timeS);
+    gt::at(footprintTimesS_, f.side).push_back(f.timeS); // two triangles each
   }
   for (Side side : kBothSides) {
-    const int s = index(side);
-    footprints_[s]->setTriangles(tris[s]);
-    footprints_[s]->setVisible(footprintsOn_);
+    gt::at(footprints_, side)->setTriangles(gt::at(tris, side));
+    gt::at(footprints_, side)->setVisible(footprintsOn_);
   }
   footprintsBuilt_ = model_->footprints().size();
   if (model_->hasPoses()) showPose(shownPose_);
@@ -410,17 +409,16 @@ void SkeletonView::showPose(std::size_t i) {
   const Pose& p = poses[i];
   auto at = [&](Joint j) { return vec(p.jointGlobalM[jointIndex(j)]); };
   for (Side side : kBothSides) {
-    const int s = index(side);
     gt::at(segments_, thighOf(side))->place(at(hipOf(side)), at(kneeOf(side)));
     gt::at(segments_, shankOf(side))->place(at(kneeOf(side)), at(ankleOf(side)));
     // The foot moves rigidly with the shank (no sensor says otherwise).
     const QQuaternion shank = quat(gt::at(p.segmentFromStanding, shankOf(side)));
-    feet_[s]->place(at(ankleOf(side)) + shank.rotatedVector(kFootCentreFromAnkleM), shank);
-    scene3d::setTranslucentAlpha(footMaterial_[s], p.stance[s] ? kStanceAlpha : kSwingAlpha);
+    gt::at(feet_, side)->place(at(ankleOf(side)) + shank.rotatedVector(kFootCentreFromAnkleM), shank);
+    scene3d::setTranslucentAlpha(gt::at(footMaterial_, side), gt::at(p.stance, side) ? kStanceAlpha : kSwingAlpha);
     const double t = model_->poseTimeS(i);
-    const auto& times = footprintTimesS_[s];
+    const auto& times = gt::at(footprintTimesS_, side);
     const auto shown = std::upper_bound(times.begin(), times.end(), t) - times.begin();
-    footprints_[s]->setVisibleTriangles(footprintsOn_ ? static_cast<int>(shown) : 0);
+    gt::at(footprints_, side)->setVisibleTriangles(footprintsOn_ ? static_cast<int>(shown) : 0);
   }
   for (int j = 0; j < kJointCount; ++j) joints_[j]->place(at(static_cast<Joint>(j)));
   pelvis_->place(at(Joint::LeftHip), at(Joint::RightHip));
