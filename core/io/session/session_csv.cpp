@@ -21,7 +21,10 @@ SubjectInfo subjectFromMetadata(const std::map<std::string, std::string>& metada
   };
   constexpr Measure kMeasures[] = {{"hip_width_m", &SubjectInfo::hipWidthM, 0.05, 0.6},
                                    {"thigh_length_m", &SubjectInfo::thighLengthM, 0.1, 1.0},
-                                   {"shank_length_m", &SubjectInfo::shankLengthM, 0.1, 1.0}};
+                                   {"shank_length_m", &SubjectInfo::shankLengthM, 0.1, 1.0},
+                                   // The patient's height, as the Patient panel keeps it: the
+                                   // analysis records it, so every program must read it alike.
+                                   {"height_m", &SubjectInfo::heightM, 0.5, 2.5}};
   SubjectInfo s = given;
   for (const Measure& m : kMeasures) {
     if (std::isfinite(s.*m.field)) continue;

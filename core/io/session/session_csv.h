@@ -16,11 +16,11 @@ namespace gt::io::session {
 Recording loadRecordingAnyFormat(const std::string& path);
 
 // The subject's measurements a recording's metadata holds, for its analysis: `hip_width_m`,
-// `thigh_length_m` and `shank_length_m` (entered in the app's Patient panel and kept in the session
-// file; a recording CSV's `# key: value` lines), with those of `given` that are set (finite)
-// taking their place. Every program that analyses a file (gaittracker-cli analyze, the app, the
-// library) takes its SubjectInfo from here, so that all make the same analysis of it (issue 15).
-// A value that is not a number of metres in the range the CLI's options accept is ignored.
+// `thigh_length_m`, `shank_length_m` and the patient's `height_m` (entered in the app's Patient panel and kept in the
+// session file; a recording CSV's `# key: value` lines), with those of `given` that are set (finite) taking their
+// place. Every program that analyses a file (gaittracker-cli analyze, the app, the library) takes its SubjectInfo from
+// here, so that all make the same analysis of it (issue 15). A value that is not a number of metres in the range the
+// CLI's options accept is ignored.
 SubjectInfo subjectFromMetadata(const std::map<std::string, std::string>& metadata, const SubjectInfo& given = {});
 
 // A recording CSV as a new session ("recording" source: the values as the CSV gave them).
