@@ -9,9 +9,10 @@
 
 #include <QtTest>
 
+#include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -47,11 +48,28 @@ const std::map<std::string, std::size_t>& structMemberCounts() {
   return m;
 }
 
+// The name a line `Type name;` or `Type name = value;` declares, or "" (a plain parse rather than
+// std::regex, whose instantiation GCC 12 warns about under the sanitizers).
+std::string declaredName(const std::string& line) {
+  const std::size_t semicolon = line.find(';');
+  if (semicolon == std::string::npos) return {};
+  std::string declaration = line.substr(0, semicolon);
+  declaration = declaration.substr(0, declaration.find('='));
+  std::istringstream words(declaration);
+  std::string type, name, extra;
+  if (!(words >> type >> name) || (words >> extra)) return {};
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  const bool typeOk =
+      (std::isalpha(static_cast<unsigned char>(type[0])) || type[0] == '_') &&
+      std::all_of(type.begin(), type.end(), [&](char c) { return word(c) || c == ':' || c == '<' || c == '>'; });
+  const bool nameOk = std::islower(static_cast<unsigned char>(name[0])) && std::all_of(name.begin(), name.end(), word);
+  return typeOk && nameOk ? name : std::string();
+}
+
 // The members `struct Type { ... };` declares in the headers of core/gait, by name: so that a
 // failure can say which field the table is missing, not only that one is.
 std::set<std::string> declaredMembers(const std::string& type) {
   std::set<std::string> names;
-  const std::regex member(R"(^\s*(?:[A-Za-z_][\w:<>]*)\s+([a-z]\w*)\s*(?:=[^;]*)?;)");
   for (const char* header : {"alignment.h", "cleaning.h", "events.h", "orientation.h", "result.h", "spatial.h",
                              "params.h", "streaming.h", "pipeline.h", "bouts.h", "plausibility.h"}) {
     std::ifstream in(std::string(GT_SOURCE_DIR) + "/core/gait/" + header);
@@ -64,8 +82,7 @@ std::set<std::string> declaredMembers(const std::string& type) {
       else if (inside && line.rfind("};", 0) == 0)
         inside = false;
       else if (inside && line.find('(') == std::string::npos) {
-        std::smatch m;
-        if (std::regex_search(line, m, member)) names.insert(m[1]);
+        if (const std::string name = declaredName(line); !name.empty()) names.insert(name);
       }
     }
   }
