@@ -146,8 +146,8 @@ void ChartPane::paintEvent(QPaintEvent*) {
     const double x = xAtTime(m.timeS);
     p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
   }
-  if (selecting_) {
-    const double a = xAtTime(std::min(selectFromS_, selectToS_)), b = xAtTime(std::max(selectFromS_, selectToS_));
+  if (gesture_.selecting()) {
+    const double a = xAtTime(gesture_.selectionStartS()), b = xAtTime(gesture_.selectionEndS());
     QColor fill = palette().color(QPalette::Highlight);
     fill.setAlpha(60);
     p.fillRect(QRectF(a, r.top(), b - a, r.height()), fill);
@@ -165,35 +165,19 @@ void ChartPane::paintEvent(QPaintEvent*) {
 
 void ChartPane::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !model_->hasPoses()) return QChartView::mousePressEvent(event);
-  const double t = timeAtX(event->position().x());
-  if (event->modifiers() & Qt::ShiftModifier) {
-    selecting_ = true;
-    selectFromS_ = selectToS_ = t;
-  } else {
-    scrubbing_ = true;
-    playback_->seek(t);
-  }
+  gesture_.press(*playback_, timeAtX(event->position().x()), event->modifiers() & Qt::ShiftModifier);
   event->accept();
 }
 
 void ChartPane::mouseMoveEvent(QMouseEvent* event) {
-  const double t = timeAtX(event->position().x());
-  if (scrubbing_) {
-    playback_->seek(t);
-  } else if (selecting_) {
-    selectToS_ = t;
-    viewport()->update();
-  }
+  if (gesture_.move(*playback_, timeAtX(event->position().x()))) viewport()->update();
   event->accept();
 }
 
 void ChartPane::mouseReleaseEvent(QMouseEvent* event) {
-  if (selecting_) {
-    selecting_ = false;
-    if (selectToS_ != selectFromS_) playback_->setViewRange(selectFromS_, selectToS_);
-    viewport()->update();
-  }
-  scrubbing_ = false;
+  const bool wasSelecting = gesture_.selecting();
+  gesture_.release(*playback_);
+  if (wasSelecting) viewport()->update();
   event->accept();
 }
 

@@ -4,6 +4,8 @@
 // the chart. Press and drag to scrub; Shift+drag to zoom to a range; Ctrl+wheel to zoom.
 #pragma once
 
+#include "ui/scrub_gesture.h"
+
 #include <QChartView>
 #include <QPixmap>
 
@@ -57,10 +59,7 @@ private:
   QString title_;
   QPixmap cache_;
   bool cacheDirty_ = true;
-  bool scrubbing_ = false;
-  bool selecting_ = false;
-  double selectFromS_ = 0.0;
-  double selectToS_ = 0.0;
+  ScrubGesture gesture_;
   int chartRenders_ = 0;
   int lastPlayheadX_ = 0;
 };

@@ -243,9 +243,8 @@ void SkeletonView::buildScene() {
     }
     gt::at(footMaterial_, side) = translucentMaterial(sideColour(side), kSwingAlpha, root_);
     gt::at(feet_, side) = std::make_unique<Block>(root_, *meshes_, gt::at(footMaterial_, side), kFootSizeM);
-    // trails_ holds the knees' trails, then the ankles' (left, right each).
-    trails_[index(side)] = std::make_unique<LineSet>(root_, sideColour(side).lighter(130), true);
-    trails_[2 + index(side)] = std::make_unique<LineSet>(root_, sideColour(side).darker(120), true);
+    gt::at(kneeTrails_, side) = std::make_unique<LineSet>(root_, sideColour(side).lighter(130), true);
+    gt::at(ankleTrails_, side) = std::make_unique<LineSet>(root_, sideColour(side).darker(120), true);
   }
   pelvis_ = std::make_unique<Rod>(root_, *meshes_, translucentMaterial(modelledColour(), 0.45f, root_), kPelvisRadiusM);
   ghostMaterial_ = translucentMaterial(QColor(0x55, 0x55, 0x55), 0.3f, root_);
@@ -268,7 +267,10 @@ void SkeletonView::setCamera(Camera camera) {
 void SkeletonView::setTrails(bool on) {
   trailsOn_ = on;
   if (trailsBox_->isChecked() != on) trailsBox_->setChecked(on);
-  for (auto& t : trails_) t->setVisible(on);
+  for (Side side : kBothSides) {
+    gt::at(kneeTrails_, side)->setVisible(on);
+    gt::at(ankleTrails_, side)->setVisible(on);
+  }
   if (model_->hasPoses()) updateTrails(shownPose_);
 }
 
@@ -431,12 +433,15 @@ void SkeletonView::updateTrails(std::size_t i) {
   const auto& poses = model_->result().poses;
   const double t = model_->poseTimeS(i);
   const std::size_t first = model_->poseIndexAt(t - kTrailS);
-  const Joint joints[4] = {Joint::LeftKnee, Joint::RightKnee, Joint::LeftAnkle, Joint::RightAnkle};
-  for (int k = 0; k < 4; ++k) {
+  const auto trailOf = [&](Joint joint) {
     QVector<QVector3D> pts;
     pts.reserve(static_cast<qsizetype>(i - first + 1));
-    for (std::size_t j = first; j <= i; ++j) pts << vec(poses[j].jointGlobalM[jointIndex(joints[k])]);
-    trails_[k]->setPoints(pts);
+    for (std::size_t j = first; j <= i; ++j) pts << vec(poses[j].jointGlobalM[jointIndex(joint)]);
+    return pts;
+  };
+  for (Side side : kBothSides) {
+    gt::at(kneeTrails_, side)->setPoints(trailOf(kneeOf(side)));
+    gt::at(ankleTrails_, side)->setPoints(trailOf(ankleOf(side)));
   }
 }
 

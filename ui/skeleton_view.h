@@ -110,7 +110,7 @@ private:
   std::unique_ptr<scene3d::LineSet> gridMinor_, gridMajor_;
   std::array<std::unique_ptr<scene3d::TriangleSet>, 2> footprints_;
   std::array<std::vector<double>, 2> footprintTimesS_;
-  std::array<std::unique_ptr<scene3d::LineSet>, 4> trails_; // left/right knee, left/right ankle
+  std::array<std::unique_ptr<scene3d::LineSet>, 2> kneeTrails_, ankleTrails_; // per side
   std::array<std::unique_ptr<scene3d::Rod>, 2> ghostSegments_;
   std::array<std::unique_ptr<scene3d::Ball>, 2> ghostJoints_;
   Qt3DRender::QMaterial* ghostMaterial_ = nullptr;

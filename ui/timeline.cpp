@@ -74,10 +74,10 @@ void Timeline::paintEvent(QPaintEvent*) {
     const double x0 = xAtTime(playback_->viewStartS()), x1 = xAtTime(playback_->viewEndS());
     p.fillRect(QRectF(x0, r.top(), std::max(2.0, x1 - x0), r.height()), hl);
   }
-  if (selecting_) {
+  if (gesture_.selecting()) {
     QColor hl = pal.color(QPalette::Highlight);
     hl.setAlpha(120);
-    const double x0 = xAtTime(std::min(selectFromS_, selectToS_)), x1 = xAtTime(std::max(selectFromS_, selectToS_));
+    const double x0 = xAtTime(gesture_.selectionStartS()), x1 = xAtTime(gesture_.selectionEndS());
     p.fillRect(QRectF(x0, r.top(), x1 - x0, r.height()), hl);
   }
   // Time labels.
@@ -125,28 +125,15 @@ void Timeline::paintEvent(QPaintEvent*) {
 
 void Timeline::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || !model_->hasPoses()) return QWidget::mousePressEvent(event);
-  const double t = timeAtX(event->position().x());
-  if (event->modifiers() & Qt::ShiftModifier) {
-    selecting_ = true;
-    selectFromS_ = selectToS_ = t;
-  } else {
-    scrubbing_ = true;
-    playback_->seek(t);
-  }
+  gesture_.press(*playback_, timeAtX(event->position().x()), event->modifiers() & Qt::ShiftModifier);
 }
 
 void Timeline::mouseMoveEvent(QMouseEvent* event) {
-  const double t = timeAtX(event->position().x());
-  if (scrubbing_) playback_->seek(t);
-  if (selecting_) {
-    selectToS_ = t;
-    update();
-  }
+  if (gesture_.move(*playback_, timeAtX(event->position().x()))) update();
 }
 
 void Timeline::mouseReleaseEvent(QMouseEvent*) {
-  if (selecting_ && selectToS_ != selectFromS_) playback_->setViewRange(selectFromS_, selectToS_);
-  selecting_ = scrubbing_ = false;
+  gesture_.release(*playback_);
   update();
 }
 

@@ -4,6 +4,8 @@
 // everything again.
 #pragma once
 
+#include "ui/scrub_gesture.h"
+
 #include <QWidget>
 
 namespace gt::ui {
@@ -35,9 +37,7 @@ private:
 
   const SessionModel* model_;
   PlaybackController* playback_;
-  bool scrubbing_ = false;
-  bool selecting_ = false;
-  double selectFromS_ = 0.0, selectToS_ = 0.0;
+  ScrubGesture gesture_;
 };
 
 } // namespace gt::ui

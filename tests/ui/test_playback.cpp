@@ -4,6 +4,7 @@
 // runs and footprints; and min/max decimation. No window is needed.
 #include "ui/decimate.h"
 #include "ui/playback_controller.h"
+#include "ui/scrub_gesture.h"
 #include "ui/session_model.h"
 
 #include <QSignalSpy>
@@ -162,6 +163,37 @@ private slots:
     QCOMPARE(pc.viewStartS(), model.startS());
     QCOMPARE(pc.viewEndS(), model.endS());
     QVERIFY(views.count() >= 3);
+  }
+
+  // The timeline's and the charts' one gesture: a drag scrubs, a Shift+drag (backwards too)
+  // zooms to what it covered, a Shift+click zooms to nothing.
+  void scrubGesture_scrubsOrZoomsToTheSelection() {
+    SessionModel model;
+    PlaybackController pc(&model);
+    model.setAnalysis(syntheticWalk(60.0), "walk.csv", {});
+    ScrubGesture g;
+    g.press(pc, 12.0, false);
+    QVERIFY(!g.move(pc, 14.0)); // nothing to repaint: the playhead moved
+    QCOMPARE(pc.timeS(), 14.0);
+    g.release(pc);
+    QVERIFY(!pc.isZoomed());
+
+    g.press(pc, 30.0, true);
+    QCOMPARE(pc.timeS(), 14.0); // selecting does not move the playhead
+    QVERIFY(g.move(pc, 22.0));
+    QVERIFY(g.selecting());
+    QCOMPARE(g.selectionStartS(), 22.0);
+    QCOMPARE(g.selectionEndS(), 30.0);
+    g.release(pc);
+    QVERIFY(!g.selecting());
+    QVERIFY(pc.isZoomed());
+    QCOMPARE(pc.viewStartS(), 22.0);
+    QCOMPARE(pc.viewEndS(), 30.0);
+
+    pc.resetView();
+    g.press(pc, 40.0, true);
+    g.release(pc);
+    QVERIFY(!pc.isZoomed());
   }
 
   void longSession_opensOnItsFirstTwentySeconds() {
