@@ -18,3 +18,10 @@ if(GT_BUILD_BENCHMARKS)
   target_link_libraries(event_detectors PRIVATE gt_eval gt_sim gt_io gt_gait gt_warnings)
   target_compile_definitions(event_detectors PRIVATE GT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(GT_BUILD_BENCHMARKS)
+  # Issue 10 item 5: simulated against real thigh and shank signals, and the errors they give.
+  add_executable(sim_vs_real sim_vs_real.cpp)
+  target_link_libraries(sim_vs_real PRIVATE gt_eval gt_sim gt_io gt_gait gt_warnings)
+  target_compile_definitions(sim_vs_real PRIVATE GT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
