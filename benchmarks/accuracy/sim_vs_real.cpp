@@ -16,7 +16,7 @@
 // With --svg PATH it draws the mean acc spectra of shank and thigh, real against simulated (only
 // derived group means, no recording's samples).
 //
-//   sim_vs_real [--seeds N] [--svg PATH] [--tissue KEY=VALUE]... [--no-errors] [--psd]
+//   sim_vs_real [--seeds N] [--svg PATH] [--tissue KEY=VALUE]... [--bandwidth ACC,GYR] [--no-errors] [--psd]
 #include "benchmarks/accuracy/compare.h"
 #include "benchmarks/accuracy/real_spatial.h"
 #include "core/gait/pipeline.h"
@@ -48,6 +48,7 @@ constexpr int kWelchN = 128; // 1.28 s at 100 Hz: 0.78 Hz resolution, several wi
 // The simulator's soft-tissue settings, overridable from the command line while comparing.
 sim::SoftTissueSpec gTissue;
 bool gTissueSet = false;
+std::array<double, 2> gBandwidth = {kNaN, kNaN}; // acc, gyro low-pass; NaN: the scenario's
 
 bool setTissue(const std::string& kv) {
   const auto eq = kv.find('=');
@@ -64,7 +65,13 @@ bool setTissue(const std::string& kv) {
                                            {"thighShiftPerRadM", &gTissue.thighShiftPerRadM},
                                            {"thighTwistPerRad", &gTissue.thighTwistPerRad},
                                            {"shankShiftPerRadM", &gTissue.shankShiftPerRadM},
-                                           {"shankTwistPerRad", &gTissue.shankTwistPerRad}};
+                                           {"shankTwistPerRad", &gTissue.shankTwistPerRad},
+                                           {"wobbleThighDeg", &gTissue.wobbleThighDeg},
+                                           {"wobbleShankDeg", &gTissue.wobbleShankDeg},
+                                           {"wobbleLowHz", &gTissue.wobbleLowHz},
+                                           {"wobbleHighHz", &gTissue.wobbleHighHz},
+                                           {"restTurnDeg", &gTissue.restTurnDeg},
+                                           {"restShiftM", &gTissue.restShiftM}};
   const auto it = fields.find(k);
   if (it == fields.end()) return false;
   *it->second = v;
@@ -304,6 +311,10 @@ sim::Scenario groupScenario(const std::string& group, double speedMS) {
   sc.gait = sim::GaitPattern::preset(elderly ? sim::PatternKind::SlowElderly : sim::PatternKind::Normal, speedMS);
   sc.protocol.segments = {sim::WalkSegment::straight(5.0)};
   if (gTissueSet) sc.softTissue = gTissue;
+  if (std::isfinite(gBandwidth[0])) {
+    sc.imu.accBandwidthHz = gBandwidth[0];
+    sc.imu.gyrBandwidthHz = gBandwidth[1];
+  }
   return sc;
 }
 
@@ -394,7 +405,8 @@ void writeSvg(const std::string& path, const std::vector<std::string>& groups, c
 
 int usage(const std::string& m) {
   std::cerr << "sim_vs_real: " << m
-            << "\nusage: sim_vs_real [--seeds N] [--svg PATH] [--tissue KEY=VALUE]... [--no-errors] [--psd]\n"
+            << "\nusage: sim_vs_real [--seeds N] [--svg PATH] [--tissue KEY=VALUE]... [--bandwidth ACC,GYR] "
+               "[--no-errors] [--psd]\n"
                "  KEY: a SoftTissueSpec member (impactShankM, decayS, ...)\n";
   return 2;
 }
@@ -402,7 +414,7 @@ int usage(const std::string& m) {
 } // namespace
 
 int main(int argc, char** argv) {
-  int seeds = 7;
+  int seeds = 14;
   bool errors = true, printPsd = false;
   std::string svg;
   for (int i = 1; i < argc; ++i) {
@@ -413,6 +425,9 @@ int main(int argc, char** argv) {
       svg = argv[++i];
     } else if (a == "--tissue" && i + 1 < argc) {
       if (!setTissue(argv[++i])) return usage(std::string("unknown --tissue setting: ") + argv[i]);
+    } else if (a == "--bandwidth" && i + 1 < argc) {
+      // ACC_HZ,GYR_HZ: the simulated chip's low-passes (0,0: none).
+      if (std::sscanf(argv[++i], "%lf,%lf", &gBandwidth[0], &gBandwidth[1]) != 2) return usage("--bandwidth ACC,GYR");
     } else if (a == "--psd") {
       printPsd = true;
     } else if (a == "--no-errors") {

@@ -117,17 +117,39 @@ struct MountingSpec {
 // Motion of the sensor against the bone (wobbling soft tissue, skin sliding with the muscles).
 struct SoftTissueSpec {
   bool enabled = true;
-  double impactThighM = 0.003; // amplitude of the damped oscillation after each foot strike
-  double impactShankM = 0.0015;
+  // Amplitude of the damped oscillation after each foot strike; with the frequencies and decay
+  // below sized on the real walks' impact and its decay (sim_vs_real, docs/simulator.md).
+  double impactThighM = 0.0035;
+  double impactShankM = 0.0025;
   double impactRotationDeg = 1.0; // random axis
   double impactPitchDeg = 1.0;    // and a forward jolt of the distal end (the heel's impact)
-  double thighFrequencyHz = 14.0;
-  double shankFrequencyHz = 22.0;
-  double decayS = 0.04;
+  double thighFrequencyHz = 12.0;
+  double shankFrequencyHz = 16.0;
+  double decayS = 0.06;
   double thighShiftPerRadM = 0.003; // along the thigh, with knee flexion
   double thighTwistPerRad = 0.02;   // about the thigh, rad per rad of knee flexion
   double shankShiftPerRadM = 0.001;
   double shankTwistPerRad = 0.008;
+  // Wobble while walking: the sensor turns against the bone all through the gait cycle (muscle
+  // contraction and the mass's own ringing), a sum of random sinusoids between the two
+  // frequencies, faded in and out with each bout. RMS per axis; sized so that the gyroscopes'
+  // 5-15 Hz band matches the real walks' (docs/simulator.md, sim_vs_real: the real shank reads
+  // 0.76-1.13 rad/s there, the ringing after each strike alone gave 0.30-0.39). The amplitude
+  // that matches the band in full (0.4 / 0.5 deg) makes the simulated stride and distance errors
+  // 1.5-1.9 times the real ones, since the analysis reads a turning sensor as a turning bone and
+  // carries it to the ankle over the lever arm; these values (0.62-1.15 of the real band) keep
+  // both within a factor of 1.2.
+  double wobbleThighDeg = 0.3;
+  double wobbleShankDeg = 0.35;
+  double wobbleLowHz = 4.0;
+  double wobbleHighHz = 14.0;
+  // A standing body is never quite still (sway, tremor): the real walks' quietest second of
+  // standing reads a gyro SD of 0.005-0.012 rad/s and an acc SD of about 0.04 m/s^2 per axis,
+  // where the MPU-9250's noise alone gives 0.001 and 0.021. RMS per axis, 1-8 Hz, always on.
+  double restTurnDeg = 0.014;
+  double restShiftM = 2.8e-5;
+  double restLowHz = 1.0;
+  double restHighHz = 8.0;
 };
 
 // A strap that slips after the standing calibration: the sensor turns about the segment and
@@ -159,6 +181,15 @@ struct ImuErrorSpec {
   double gyrFullScaleRadS = 1000.0 * 0.017453292519943295;
   double accFullScaleMs2 = 8.0 * 9.80665;
   int bits = 16;
+  // The chip's digital low-pass before the output register (MPU-9250 register map, CONFIG and
+  // ACCEL_CONFIG2: A_DLPF_CFG = 4 gives 21.2 Hz for the accelerometer, DLPF_CFG = 3 41 Hz for
+  // the gyroscope): a second-order Butterworth run on the exact readings at `filterOversampling`
+  // times the output rate. Without it the heel pad's few-millisecond impact folds into the
+  // recorded band: the simulated walks read 3-8 times the real walks' acc RMS at 30-50 Hz; with
+  // the gyroscope at 20 Hz too, 0.2-0.6 times their gyro RMS at 15-50 Hz (sim_vs_real). 0: no filter.
+  double accBandwidthHz = 21.2;
+  double gyrBandwidthHz = 41.0;
+  int filterOversampling = 4;
 
   static ImuErrorSpec none();
 };

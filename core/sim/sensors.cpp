@@ -25,6 +25,30 @@ double ring(double x, double frequencyHz, double decayS) {
   return onset * onset * onset * std::exp(-x / decayS) * std::sin(2.0 * 3.14159265358979323846 * frequencyHz * x);
 }
 
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+// A random wave of `rmsRad` per axis: eight sinusoids each, frequencies uniform in [lo, hi].
+template <class Wave> Wave drawWave(Rng& rng, double rms, double loHz, double hiHz) {
+  constexpr int kTerms = 8;
+  Wave w{};
+  for (auto& axis : w) {
+    for (int k = 0; k < kTerms; ++k) {
+      const double f = rng.uniform(loHz, hiHz);
+      const double phase = rng.uniform(0.0, kTwoPi);
+      axis.push_back({rms * std::sqrt(2.0 / kTerms), f, phase});
+    }
+  }
+  return w;
+}
+
+template <class Wave> Eigen::Vector3d evaluate(const Wave& w, double t) {
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    for (const auto& s : w[static_cast<std::size_t>(i)])
+      v[i] += s.amplitude * std::sin(kTwoPi * s.frequencyHz * t + s.phaseRad);
+  return v;
+}
+
 } // namespace
 
 SensorRig::SensorRig(const Scenario& sc, const Walker& walker, std::uint64_t seed)
@@ -74,6 +98,22 @@ SensorRig::SensorRig(const Scenario& sc, const Walker& walker, std::uint64_t see
       at(impacts_, seg).push_back(Impact{e.timeS, amp * dir.normalized(), rot});
     }
   }
+  // Wobble and the standing body's small motion: their own stream, so the draws above stay.
+  Rng waves = Rng::stream(seed, 0x30BB1E);
+  for (Segment seg : kAllSegments) {
+    const double wobbleDeg = isThigh(seg) ? soft_.wobbleThighDeg : soft_.wobbleShankDeg;
+    at(wobble_, seg) = drawWave<Wave>(waves, wobbleDeg * kDeg, soft_.wobbleLowHz, soft_.wobbleHighHz);
+    at(restTurn_, seg) = drawWave<Wave>(waves, soft_.restTurnDeg * kDeg, soft_.restLowHz, soft_.restHighHz);
+    at(restShift_, seg) = drawWave<Wave>(waves, soft_.restShiftM, soft_.restLowHz, soft_.restHighHz);
+  }
+}
+
+double SensorRig::walkingEnvelope(double t) const {
+  constexpr double kEaseS = 0.3;
+  double e = 0.0;
+  for (const WalkingBout& b : walker_.bouts())
+    e = std::max(e, smoothStep((t - b.moveS) / kEaseS) * smoothStep((b.settledS - t) / kEaseS));
+  return e;
 }
 
 SensorPlacement SensorRig::placementAt(Segment s, double t) const {
@@ -106,6 +146,9 @@ SensorPose SensorRig::pose(Segment seg, const BodyState& body) const {
       shift += r * it->shiftM;
       rot += r * it->rotation;
     }
+    rot += walkingEnvelope(body.timeS) * evaluate(at(wobble_, seg), body.timeS);
+    rot += evaluate(at(restTurn_, seg), body.timeS);
+    shift += evaluate(at(restShift_, seg), body.timeS);
   }
   const Eigen::Quaterniond q = at(body.segment, seg) * fromRotationVector(rot);
   SensorPose out;
@@ -144,6 +187,58 @@ std::array<ExactImu, kSegmentCount> SensorRig::exact(double t) const {
     ExactImu& e = at(out, seg);
     e.gyrSensorRadS = 2.0 * w.vec();
     e.accSensorMs2 = q0.conjugate() * (acc - gravity_);
+  }
+  return out;
+}
+
+SensorBandwidth::SensorBandwidth(const ImuErrorSpec& spec, double rateHz)
+    : on_(spec.enabled && spec.accBandwidthHz > 0.0 && spec.gyrBandwidthHz > 0.0),
+      maxStepS_(1.0 / (rateHz * std::max(spec.filterOversampling, 1))) {
+  for (Eigen::Index i = 0; i < kChannels; ++i)
+    omega_[i] = kTwoPi * (i % 6 < 3 ? spec.accBandwidthHz : spec.gyrBandwidthHz);
+}
+
+SensorBandwidth::Channels SensorBandwidth::pack(const std::array<ExactImu, kSegmentCount>& e) {
+  Channels c;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    c.segment<3>(static_cast<Eigen::Index>(6 * i)) = e[i].accSensorMs2;
+    c.segment<3>(static_cast<Eigen::Index>(6 * i + 3)) = e[i].gyrSensorRadS;
+  }
+  return c;
+}
+
+std::array<ExactImu, kSegmentCount> SensorBandwidth::advance(const SensorRig& rig, double t) {
+  if (!on_) return rig.exact(t);
+  if (!started_) {
+    started_ = true;
+    lastS_ = t;
+    u_ = pack(rig.exact(t));
+    y_ = u_;
+    dy_.setZero();
+  }
+  // y'' + sqrt(2) w y' + w^2 y = w^2 u (Butterworth), trapezoidal steps with u linear in between.
+  const Channels zeta2w = std::sqrt(2.0) * omega_, w2 = omega_.cwiseProduct(omega_);
+  const int steps = std::max(1, static_cast<int>(std::ceil((t - lastS_) / maxStepS_ - 1e-9)));
+  const double h = (t - lastS_) / steps;
+  for (int k = 1; k <= steps && h > 0.0; ++k) {
+    const Channels u1 = pack(rig.exact(lastS_ + k * h));
+    // State (y, v = y'): x' = A x + b u. (I - h/2 A) x1 = (I + h/2 A) x0 + h/2 b (u0 + u1).
+    const double a = 0.5 * h;
+    const Channels ry = y_ + a * dy_;
+    const Channels rv = dy_ + a * (-w2.cwiseProduct(y_) - zeta2w.cwiseProduct(dy_) + w2.cwiseProduct(u_ + u1));
+    // Solve [1, -a; a w2, 1 + a zeta2w] [y1; v1] = [ry; rv], channel by channel.
+    const Channels diag = Channels::Ones() + a * zeta2w;
+    const Channels det = diag + a * a * w2;
+    const Channels y1 = (diag.cwiseProduct(ry) + a * rv).cwiseQuotient(det);
+    dy_ = (rv - a * w2.cwiseProduct(ry)).cwiseQuotient(det);
+    y_ = y1;
+    u_ = u1;
+  }
+  lastS_ = t;
+  std::array<ExactImu, kSegmentCount> out{};
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].accSensorMs2 = y_.segment<3>(static_cast<Eigen::Index>(6 * i));
+    out[i].gyrSensorRadS = y_.segment<3>(static_cast<Eigen::Index>(6 * i + 3));
   }
   return out;
 }

@@ -58,12 +58,39 @@ private:
     Eigen::Vector3d shiftM;   // amplitude and direction, segment frame
     Eigen::Vector3d rotation; // rad, segment frame
   };
+  // One axis of a slow random turn or shift: a sum of sinusoids.
+  struct Sinusoid {
+    double amplitude, frequencyHz, phaseRad;
+  };
+  using Wave = std::array<std::vector<Sinusoid>, 3>;
   SensorPlacement placementAt(Segment s, double t) const;
+  double walkingEnvelope(double t) const; // 1 while walking, 0 standing, eased between
   const Walker& walker_;
   Eigen::Vector3d gravity_;
   SoftTissueSpec soft_;
   std::array<SensorTruth, kSegmentCount> truth_{};
   std::array<std::vector<Impact>, kSegmentCount> impacts_{};
+  std::array<Wave, kSegmentCount> wobble_{}, restTurn_{}, restShift_{};
+};
+
+// The chip's digital low-passes (ImuErrorSpec::accBandwidthHz, gyrBandwidthHz): a second-order Butterworth on every
+// channel of the exact readings, stepped at `filterOversampling` times the output rate by the
+// trapezoidal rule (so an uneven step, the sampling jitter, needs no new coefficients).
+class SensorBandwidth {
+public:
+  SensorBandwidth(const ImuErrorSpec& spec, double rateHz);
+  // The filtered readings at t, stepping from the previous call's time; the first call starts
+  // the filter settled on the exact readings there. Off (bandwidth 0 or errors off): exact(t).
+  std::array<ExactImu, kSegmentCount> advance(const SensorRig& rig, double t);
+
+private:
+  static constexpr int kChannels = 6 * kSegmentCount;
+  using Channels = Eigen::Matrix<double, kChannels, 1>;
+  static Channels pack(const std::array<ExactImu, kSegmentCount>& e);
+  bool on_ = false, started_ = false;
+  double maxStepS_ = 0.0, lastS_ = 0.0;
+  Channels omega_ = Channels::Zero(); // per channel, rad/s
+  Channels y_ = Channels::Zero(), dy_ = Channels::Zero(), u_ = Channels::Zero();
 };
 
 // One sensor's MPU-9250-like errors, drawn once, with their slow random states.

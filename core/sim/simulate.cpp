@@ -53,6 +53,7 @@ Simulation simulate(const Scenario& sc, std::uint64_t seed) {
   rec.frames.reserve(static_cast<std::size_t>(frames));
   sim.truth.poses.reserve(static_cast<std::size_t>(frames));
   sim.extras.walkingDirection.reserve(static_cast<std::size_t>(frames));
+  SensorBandwidth bandwidth(sc.imu, rate);
   int dropLeft = 0;
   double previousSampleS = 0.0;
   for (std::int64_t k = 0; k < frames; ++k) {
@@ -64,7 +65,7 @@ Simulation simulate(const Scenario& sc, std::uint64_t seed) {
     const double gridS = static_cast<double>(k) / rate;
     const double sampleS = std::max(gridS + jitter, 0.0);
     std::array<ImuSample, kSegmentCount> imu{};
-    const auto exact = rig.exact(sampleS);
+    const auto exact = bandwidth.advance(rig, sampleS);
     for (Segment seg : kAllSegments) {
       at(imu, seg) = at(errors, seg).apply(at(exact, seg), sampleS, sampleS - previousSampleS, noiseRng);
     }
@@ -106,12 +107,13 @@ Simulation simulate(const Scenario& sc, std::uint64_t seed) {
       const std::int64_t first = static_cast<std::int64_t>(std::ceil(c.offsetS * rate));
       const std::int64_t last = static_cast<std::int64_t>(std::floor((c.offsetS + speed * walker.durationS()) * rate));
       double previous = 0.0;
+      SensorBandwidth streamBandwidth(sc.imu, rate);
       for (std::int64_t k = first; k <= last; ++k) {
         const double clockS = static_cast<double>(k) / rate;
         const double trueS = std::clamp((clockS - c.offsetS) / speed + boundedNormal(clockRng, sc.streams.jitterSdS),
                                         0.0, walker.durationS());
         const bool dropped = clockRng.uniform() < sc.streams.dropProbability;
-        const ImuSample s = model.apply(at(rig.exact(trueS), seg), trueS, trueS - previous, noise);
+        const ImuSample s = model.apply(at(streamBandwidth.advance(rig, trueS), seg), trueS, trueS - previous, noise);
         previous = trueS;
         if (!dropped) at(sim.streams, seg).push_back(StreamSample{clockS, s});
       }
