@@ -345,6 +345,58 @@ private slots:
 
   // Four sensors on their own clocks: each series is on its own regular grid, and its clock
   // runs at its own rate against the recording's.
+  // Issue 10 item 5 (docs/simulator.md, "Against the real walks' signals"): the chip's low-pass
+  // keeps the heel pad's impact out of the high band, leaves the gait band alone, and a
+  // standing body reads more than the sensor noise, as the real walks do.
+  void sensors_lowPassTheImpact_andStandingIsNotSilent() {
+    Scenario sc = scenario("normal-straight");
+    Scenario open = sc;
+    open.imu.accBandwidthHz = 0.0;
+    open.imu.gyrBandwidthHz = 0.0;
+    const Simulation a = simulate(sc, 1), b = simulate(open, 1);
+    QVERIFY(a.recording.frames.size() == b.recording.frames.size());
+    const Interval walk = a.truth.walkingBouts.front();
+    // Second differences weigh the band near the Nyquist frequency: a 21.2 Hz second-order
+    // Butterworth passes 0.27 of a 40 Hz amplitude, so the filtered walk must read well under half.
+    double hiA = 0.0, hiB = 0.0;
+    int n = 0;
+    for (std::size_t k = 1; k + 1 < a.recording.frames.size(); ++k) {
+      const double t = a.recording.timeS(k);
+      if (t < walk.startS || t > walk.endS) continue;
+      const auto second = [&](const Recording& r) {
+        const auto acc = [&](std::size_t i) { return r.frames[i].imuOf(Segment::RightShank).accSensorMs2; };
+        return (acc(k + 1) - 2.0f * acc(k) + acc(k - 1)).squaredNorm();
+      };
+      hiA += second(a.recording);
+      hiB += second(b.recording);
+      ++n;
+    }
+    QVERIFY(n > 1000);
+    qInfo("shank acc second-difference RMS %.2f filtered, %.2f open", std::sqrt(hiA / n), std::sqrt(hiB / n));
+    QVERIFY(std::sqrt(hiA / n) < 0.5 * std::sqrt(hiB / n));
+    // Standing, 1-3 s: the real walks' quietest second reads a gyro SD of 0.005-0.012 rad/s per
+    // axis; the MPU-9250's noise alone gives 0.0012.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero(), open3 = Eigen::Vector3d::Zero();
+    int m = 0;
+    for (std::size_t k = 0; k < a.recording.frames.size(); ++k) {
+      const double t = a.recording.timeS(k);
+      if (t < 1.0 || t > 3.0) continue;
+      const Eigen::Vector3d g = a.recording.frames[k].imuOf(Segment::LeftThigh).gyrSensorRadS.cast<double>();
+      sum += g;
+      sq += g.cwiseProduct(g);
+      open3 += b.recording.frames[k].imuOf(Segment::LeftThigh).gyrSensorRadS.cast<double>();
+      ++m;
+    }
+    const Eigen::Vector3d var = sq / m - (sum / m).cwiseProduct(sum / m);
+    const double sd = std::sqrt(var.mean());
+    qInfo("standing thigh gyro SD %.4f rad/s per axis", sd);
+    QVERIFY(sd > 0.003 && sd < 0.015);
+    // The filter's gain at zero frequency is one: standing, both read the same mean (the same
+    // noise draws; the 1-8 Hz motion passes a 41 Hz filter almost unchanged).
+    qInfo("standing mean differs by %.5f rad/s", (sum - open3).norm() / m);
+    QVERIFY((sum - open3).norm() / m < 1e-3);
+  }
+
   void streams_haveTheirOwnClocks() {
     const Simulation s = simulate(scenario("witmotion"), 8);
     for (std::size_t i = 0; i < kSegmentCount; ++i) {
