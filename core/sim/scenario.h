@@ -132,13 +132,13 @@ struct SoftTissueSpec {
   double shankTwistPerRad = 0.008;
   // Wobble while walking: the sensor turns against the bone all through the gait cycle (muscle
   // contraction and the mass's own ringing), a sum of random sinusoids between the two
-  // frequencies, faded in and out with each bout. RMS per axis; sized so that the gyroscopes'
-  // 5-15 Hz band matches the real walks' (docs/simulator.md, sim_vs_real: the real shank reads
-  // 0.76-1.13 rad/s there, the ringing after each strike alone gave 0.30-0.39). The amplitude
-  // that matches the band in full (0.4 / 0.5 deg) makes the simulated stride and distance errors
-  // 1.5-1.9 times the real ones, since the analysis reads a turning sensor as a turning bone and
-  // carries it to the ankle over the lever arm; these values (0.62-1.15 of the real band) keep
-  // both within a factor of 1.2.
+  // frequencies, faded in and out with each bout. RMS per axis; sized against the gyroscopes'
+  // 5-15 Hz band of the real walks (docs/simulator.md, sim_vs_real: the real shank reads
+  // 0.76-1.13 rad/s there, the ringing after each strike alone gave 0.30-0.39). With 0.4 / 0.5
+  // deg the band matches (0.78-1.45 of the real) but the simulated stride and distance errors
+  // reach 1.16-1.46 times the real ones, since the analysis reads a turning sensor as a turning
+  // bone and carries it to the ankle over the lever arm; these values (0.62-1.15 of the band)
+  // keep both at 0.88-1.20 times.
   double wobbleThighDeg = 0.3;
   double wobbleShankDeg = 0.35;
   double wobbleLowHz = 4.0;
