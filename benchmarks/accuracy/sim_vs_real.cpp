@@ -300,6 +300,7 @@ void readEvents(const std::filesystem::path& path, Signals& s) {
 struct SimGroup {
   std::vector<Signals> signals;
   std::vector<double> strideErrPct, distErrPct, speedMS;
+  eval::EventMatch footStrike, toeOff; // pooled over the walks
 };
 
 sim::Scenario groupScenario(const std::string& group, double speedMS) {
@@ -337,6 +338,8 @@ SimGroup simulateGroup(const std::string& group, double speedMS, int seeds, bool
       const eval::Comparison c = eval::compare(s.truth, est);
       for (double e : c.strideLengthErrorPct) g.strideErrPct.push_back(e);
       g.distErrPct.push_back(c.distanceErrorPct);
+      for (double e : c.footStrike.signedErrorS) g.footStrike.signedErrorS.push_back(e);
+      for (double e : c.toeOff.signedErrorS) g.toeOff.signedErrorS.push_back(e);
     } catch (const std::exception& e) {
       std::cerr << sc.name << " seed " << seed << ": analysis refused: " << e.what() << "\n";
     }
@@ -538,12 +541,25 @@ int main(int argc, char** argv) {
     std::cout << "\n## The analysis's errors, real (against the foot reference) and simulated (against the truth)\n\n"
                  "| group | real strides | real stride err (%) | sim strides | sim stride err (%) | sim / real | real "
                  "distance err (%) | sim distance err (%) | sim / real |\n|---|---|---|---|---|---|---|---|---|\n";
+    std::ostringstream eventRows;
     for (std::size_t gi = 0; gi < names.size(); ++gi) {
       std::vector<double> rs, rd;
-      for (const auto* w : real[gi].walks) {
+      eval::EventMatch fs, to;
+      for (const auto*& w : real[gi].walks) {
         const eval::WalkScore sc = eval::scoreWalk(*w, PipelineParams{});
         if (!sc.analysed) continue;
         for (double e : sc.strideErrorPct) rs.push_back(std::abs(e));
+        // Events against the pressure switches, matched as the simulator's against its truth.
+        try {
+          const AnalysisResult est = analyze(w->recording);
+          const Signals& sig = real[gi].signals[static_cast<std::size_t>(&w - real[gi].walks.data())];
+          for (auto [type, pool] : {std::pair{EventType::FootStrike, &fs}, std::pair{EventType::ToeOff, &to}}) {
+            const eval::EventMatch m = eval::matchEvents(sig.events, est.events, type, 1.1);
+            for (double e : m.signedErrorS) pool->signedErrorS.push_back(e);
+          }
+        } catch (const std::exception&) {
+          // scoreWalk above analysed it: a refusal here cannot happen; nothing to pool.
+        }
         if (std::isfinite(sc.distanceErrorPct)) rd.push_back(std::abs(sc.distanceErrorPct));
       }
       const double rsm = eval::mean(rs), rdm = eval::mean(rd);
@@ -551,7 +567,16 @@ int main(int argc, char** argv) {
       std::cout << "| " << names[gi] << " | " << rs.size() << " | " << fmt(rsm) << " | " << sims[gi].strideErrPct.size()
                 << " | " << fmt(ssm) << " | " << fmt(ssm / rsm) << " | " << fmt(rdm) << " | " << fmt(sdm) << " | "
                 << fmt(sdm / rdm) << " |\n";
+      eventRows << "| " << names[gi] << " | " << fmt(1000 * fs.medianAbsS(), 1) << " / "
+                << fmt(1000 * sims[gi].footStrike.medianAbsS(), 1) << " | " << fmt(1000 * fs.meanSignedS(), 1) << " / "
+                << fmt(1000 * sims[gi].footStrike.meanSignedS(), 1) << " | " << fmt(1000 * to.medianAbsS(), 1) << " / "
+                << fmt(1000 * sims[gi].toeOff.medianAbsS(), 1) << " | " << fmt(1000 * to.meanSignedS(), 1) << " / "
+                << fmt(1000 * sims[gi].toeOff.meanSignedS(), 1) << " |\n";
     }
+    std::cout << "\nGait events, real (against the pressure switches) / simulated (against the truth), in ms:\n\n"
+                 "| group | foot strike median abs | foot strike bias | toe off median abs | toe off bias |\n"
+                 "|---|---|---|---|---|\n"
+              << eventRows.str();
   }
   if (!svg.empty()) {
     writeSvg(svg, names, realSig, simSig);
