@@ -40,6 +40,26 @@ const AnalysisResult& clean() {
   return r;
 }
 
+// The true path of the point between the hips on the ground from `fromS` to `toS`
+// (docs/definitions.md's walking distance), from the simulator's poses.
+double truePathM(double fromS, double toS) {
+  const AnalysisResult& truth = demo().truth;
+  double pathM = 0.0;
+  Eigen::Vector2f previous = Eigen::Vector2f::Zero();
+  bool started = false;
+  for (const Pose& pose : truth.poses) {
+    const double t = truth.t0S + static_cast<double>(pose.index) / truth.rateHz;
+    if (t < fromS || t > toS) continue;
+    const Eigen::Vector3f mid =
+        0.5f * (pose.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                 pose.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
+    if (started) pathM += (mid.head<2>() - previous).norm();
+    previous = mid.head<2>();
+    started = true;
+  }
+  return pathM;
+}
+
 std::vector<Frame> framesBetween(const Recording& rec, double fromS, double toS) {
   std::vector<Frame> out;
   for (std::size_t k = 0; k < rec.frames.size(); ++k) {
@@ -147,10 +167,14 @@ private slots:
     QCOMPARE(r.distanceNotMeasured.size(), std::size_t{1});
     QVERIFY(r.distanceNotMeasured[0].startS <= midS - 5.0 && r.distanceNotMeasured[0].endS >= midS + 5.0 - 0.02);
     QVERIFY(anyWarningContains(r, "not measured"));
-    const double walkedInGapM = 10.0 * clean().walkingSpeedMS;
-    qInfo("distance %.2f m, clean %.2f m, walked in the gap about %.1f m", r.distanceM, clean().distanceM,
-          walkedInGapM);
-    QVERIFY(std::abs(clean().distanceM - walkedInGapM - r.distanceM) < 2.0 * 0.7);
+    // The simulator's truth says what was walked in the gap; the clean analysis's own scale
+    // error (the sensors' wobble and noise, the accuracy benchmark's business) is taken out by
+    // scaling the true share kept, so what is left is the gap's handling: at most the two steps
+    // cut at its edges.
+    const double endS = rec.timeS(rec.frames.size() - 1);
+    const double keptShare = 1.0 - truePathM(midS - 5.0, midS + 5.0) / truePathM(rec.timeS(0), endS);
+    qInfo("distance %.2f m, clean %.2f m, true share kept %.3f", r.distanceM, clean().distanceM, keptShare);
+    QVERIFY(std::abs(clean().distanceM * keptShare - r.distanceM) < 2.0 * 0.7);
     QVERIFY(std::abs(r.bouts[0].distanceM + r.bouts[1].distanceM - r.distanceM) < 1e-9);
   }
 
