@@ -50,9 +50,8 @@ double truePathM(double fromS, double toS) {
   for (const Pose& pose : truth.poses) {
     const double t = truth.t0S + static_cast<double>(pose.index) / truth.rateHz;
     if (t < fromS || t > toS) continue;
-    const Eigen::Vector3f mid =
-        0.5f * (pose.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
-                 pose.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
+    const Eigen::Vector3f mid = 0.5f * (pose.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                                        pose.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
     if (started) pathM += (mid.head<2>() - previous).norm();
     previous = mid.head<2>();
     started = true;
