@@ -49,12 +49,13 @@ PerSide<SideEventPositions> detectLegEvents(const SkeletonInput& sk, const std::
 }
 
 PerSide<LegTrack> trackLegs(const SkeletonInput& sk, const PerSide<SideEventPositions>& ev, std::size_t standEnd,
-                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp) {
+                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp,
+                            const std::vector<std::size_t>& breakFrames) {
   const std::size_t n = sk.timeS->size();
   PerSide<LegTrack> legs;
   for (Side side : kBothSides) {
-    legs[side] = trackLeg(stancesFromEvents(side, ev[side], standEnd, n, sk.rateHz, sp), sk.motion[shankOf(side)],
-                          standEnd, knownLeverArms[side], sk.rateHz, sp);
+    legs[side] = trackLeg(stancesFromEvents(side, ev[side], standEnd, n, sk.rateHz, sp, breakFrames),
+                          sk.motion[shankOf(side)], standEnd, knownLeverArms[side], sk.rateHz, sp);
   }
   return legs;
 }

@@ -27,8 +27,11 @@ PerSide<SideEventPositions> detectLegEvents(const SkeletonInput& sk, const std::
                                             const SegmentAngles& angles, double cycleS, const PipelineParams& params);
 
 // Each leg's stances from its events (stance 0 the standing period ending at `standEnd`), its
-// lever arm (`knownLeverArms` when given) and the integrations between them.
+// lever arm (`knownLeverArms` when given) and the integrations between them. No stance reaches
+// across a break in the samples (`breakFrames`: the first frame after each, ascending; see
+// stancesFromEvents).
 PerSide<LegTrack> trackLegs(const SkeletonInput& sk, const PerSide<SideEventPositions>& ev, std::size_t standEnd,
-                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp);
+                            const PerSide<std::optional<Eigen::Vector3d>>& knownLeverArms, const SpatialParams& sp,
+                            const std::vector<std::size_t>& breakFrames = {});
 
 } // namespace gt

@@ -78,6 +78,12 @@ struct Context {
   const SensorFaults* faults = nullptr;
   const WalkingFound* walk = nullptr;
   const std::vector<SampleBreak>* breaks = nullptr;
+  std::vector<std::size_t> breakFrames() const { // the first frame after each break
+    std::vector<std::size_t> out;
+    if (breaks)
+      for (const SampleBreak& b : *breaks) out.push_back(b.beforeFrame);
+    return out;
+  }
 };
 
 // The alignment's first pass: each shank's strides, up to stage 8a, over the frames `tr`
@@ -98,7 +104,7 @@ ShankRefinement refineByShankStrides(const Context& c, const Tracked& tr, PerSeg
                                    : SegmentAngles{};
   const PerSide<SideEventPositions> ev =
       detectLegEvents(sk, c.rightAt, c.rec.frames, f.walking(), angles, c.cycleS, params);
-  const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, {}, params.spatial);
+  const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, {}, params.spatial, c.breakFrames());
   const std::vector<StrideRef> refs = pairStrides(stancesOf(legs), c.rec.rateHz, params.events);
   const std::vector<StrideDirection> directions = shankStrideDirections(legs, refs, turns, f.timeS());
   ShankRefinement out;
@@ -206,7 +212,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
   result.events = eventsInTimeOrder(ev, f.timeS());
   const std::vector<std::string> missed = missedStepWarnings(ev, f.timeS());
   result.warnings.insert(result.warnings.end(), missed.begin(), missed.end());
-  const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, leverArms, sp);
+  const PerSide<LegTrack> legs = trackLegs(sk, ev, c.o.standEnd, leverArms, sp, c.breakFrames());
   const HipWidth hip = chooseHipWidth(params.subject, sp);
   result.hipWidthM = hip.widthM;
   result.hipWidthSource = hip.source;

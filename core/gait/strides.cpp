@@ -37,7 +37,8 @@ std::vector<GaitEvent> eventsInTimeOrder(const PerSide<SideEventPositions>& even
 }
 
 std::vector<Stance> stancesFromEvents(Side side, const SideEventPositions& ev, std::size_t standEnd, std::size_t n,
-                                      double rate, const SpatialParams& sp) {
+                                      double rate, const SpatialParams& sp,
+                                      const std::vector<std::size_t>& breakFrames) {
   std::vector<Stance> stances;
   Stance standing;
   standing.side = side;
@@ -57,13 +58,18 @@ std::vector<Stance> stancesFromEvents(Side side, const SideEventPositions& ev, s
     const double fs = ev.footStrike[i];
     if (fs <= static_cast<double>(standEnd)) continue;
     const double nextFs = i + 1 < ev.footStrike.size() ? ev.footStrike[i + 1] : static_cast<double>(n - 1);
+    // The first frame after the next break in the samples (n when none follows).
+    const auto brk = std::upper_bound(breakFrames.begin(), breakFrames.end(), static_cast<std::size_t>(fs));
+    const double stop = brk == breakFrames.end() ? static_cast<double>(n) : static_cast<double>(std::min(*brk, n));
     auto it = std::upper_bound(ev.toeOff.begin(), ev.toeOff.end(), fs);
     double to = kNaN;
-    if (it != ev.toeOff.end() && *it < nextFs) to = *it;
+    if (it != ev.toeOff.end() && *it < nextFs && *it < stop) to = *it;
     if (i + 1 >= ev.footStrike.size() && !std::isfinite(to)) to = static_cast<double>(n - 1); // last stance lasts
+    // The samples stopped before this stance's toe off or the next strike: it lasts to the break.
+    if (!std::isfinite(to) && nextFs >= stop) to = stop - 1.0;
     if (!std::isfinite(to)) continue;
     Stance s = makeStance(side, fs, to, sp);
-    s.flatEnd = std::min(s.flatEnd, n);
+    s.flatEnd = std::min(s.flatEnd, static_cast<std::size_t>(stop));
     if (s.flatBegin + 1 >= s.flatEnd || s.flatBegin <= stances.back().flatEnd) continue;
     stances.push_back(s);
   }

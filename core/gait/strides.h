@@ -27,8 +27,16 @@ std::vector<GaitEvent> eventsInTimeOrder(const PerSide<SideEventPositions>& even
 // `standingEndFrame`), then each foot strike with the first toe off before the next foot strike.
 // A foot strike with no toe off before the next one is dropped (one of the two is spurious; the
 // next strike is the safer anchor). Flat windows are SpatialParams' fixed fractions.
+// `breakFrames` are the first frames after each break in the samples (SampleBreak::beforeFrame,
+// ascending): a stance never takes a toe off from across one. The foot was still on the ground
+// when the samples stopped (its toe off fell in the gap, or at its edge where the detectors see
+// too little of the swing), so the stance ends at the last frame before the break, as the last
+// stance of a recording ends at its last frame. Without this its flat window straddles the gap
+// and the displacements into it span the break, so the whole stride before the gap is lost
+// from the distance (the demo walk cut for 10 s lost 1.3 m per foot there).
 std::vector<Stance> stancesFromEvents(Side side, const SideEventPositions& events, std::size_t standingEndFrame,
-                                      std::size_t frameCount, double rateHz, const SpatialParams& params);
+                                      std::size_t frameCount, double rateHz, const SpatialParams& params,
+                                      const std::vector<std::size_t>& breakFrames = {});
 
 // A stride: stances[j] -> stances[j + 1] of one leg, and the other leg's stance whose foot
 // strike lies inside it (none when there is none or more than one: events are confused there).

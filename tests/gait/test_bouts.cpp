@@ -173,6 +173,9 @@ private slots:
     const double endS = rec.timeS(rec.frames.size() - 1);
     const double keptShare = 1.0 - truePathM(midS - 5.0, midS + 5.0) / truePathM(rec.timeS(0), endS);
     qInfo("distance %.2f m, clean %.2f m, true share kept %.3f", r.distanceM, clean().distanceM, keptShare);
+    const double cleanScale = clean().distanceM / truePathM(rec.timeS(0), endS);
+    qInfo("bouts %.2f and %.2f m against true %.2f and %.2f m times the clean scale %.3f", r.bouts[0].distanceM,
+          r.bouts[1].distanceM, truePathM(rec.timeS(0), midS - 5.0), truePathM(midS + 5.0, endS), cleanScale);
     QVERIFY(std::abs(clean().distanceM * keptShare - r.distanceM) < 2.0 * 0.7);
     QVERIFY(std::abs(r.bouts[0].distanceM + r.bouts[1].distanceM - r.distanceM) < 1e-9);
   }

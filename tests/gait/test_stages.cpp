@@ -106,6 +106,33 @@ private slots:
     for (const Stance& s : st) QCOMPARE(s.side, Side::Right);
   }
 
+  // Breaks in the samples before frames 300 and 430. The strike at 240 has its toe off in the
+  // first gap, so the next toe off found (340) is a stance's after it; the strike at 360 has none
+  // before the next strike (450), which lies after the second gap. Each ends at the last frame
+  // before its gap, its flat window before it. Without the breaks the first reaches across the
+  // gap and the second is dropped (what the demo walk cut for 10 s lost: a stride per foot).
+  void stancesFromEvents_endAStanceAtABreakInTheSamples() {
+    SideEventPositions ev;
+    ev.toeOff = {340.0, 520.0};
+    ev.footStrike = {240.0, 360.0, 450.0};
+    const std::vector<std::size_t> breakBefore{300, 430};
+    const std::vector<Stance> st = stancesFromEvents(Side::Left, ev, 100, 600, kRate, SpatialParams{}, breakBefore);
+    QCOMPARE(st.size(), std::size_t(4));
+    QCOMPARE(st[1].footStrikePos, 240.0);
+    QCOMPARE(st[1].toeOffPos, 299.0);
+    QVERIFY(st[1].flatEnd <= 300); // one past the last frame it holds
+    QCOMPARE(st[2].footStrikePos, 360.0);
+    QCOMPARE(st[2].toeOffPos, 429.0);
+    QVERIFY(st[2].flatEnd <= 430);
+    QCOMPARE(st[3].footStrikePos, 450.0);
+    QCOMPARE(st[3].toeOffPos, 520.0);
+    const std::vector<Stance> unbroken = stancesFromEvents(Side::Left, ev, 100, 600, kRate, SpatialParams{});
+    QCOMPARE(unbroken.size(), std::size_t(3));
+    QCOMPARE(unbroken[1].toeOffPos, 340.0);
+    QVERIFY(unbroken[1].flatEnd > 300);
+    QCOMPARE(unbroken[2].footStrikePos, 450.0);
+  }
+
   void pairStrides_leavesOutStopsAndFindsTheOtherStrike() {
     PerSide<std::vector<Stance>> st;
     st.left() = steadyStances(Side::Left, 100.0, 100.0, 5); // strikes 100..500
