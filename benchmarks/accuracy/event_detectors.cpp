@@ -11,7 +11,8 @@
 //   event_detectors [--data DIR] [--no-sim] [--choose RULE] [--set NAME=VALUE]... [--dump WALK]
 //
 // --set tries an events parameter on the default (fs_search, to_search, rise, rise_abs, swing_fraction,
-// impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr); --dump prints
+// impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr) or any parameter of the
+// table by its name (gaittracker-cli params); --dump prints
 // one walk's reference and found events (e.g. "dev/walk08", "sim/normal 0.2 m/s").
 #include "benchmarks/accuracy/compare.h"
 #include "core/gait/params.h"
@@ -412,7 +413,7 @@ int main(int argc, char** argv) {
     } else if (a == "--no-sim") {
       sim = false;
     } else if (a == "--set" && i + 1 < argc) {
-      // Try an events parameter on the default rule: name=value.
+      // Try an events parameter on the default rule, or any parameter of the table: name=value.
       const std::string kv = argv[++i];
       const auto eq = kv.find('=');
       if (eq == std::string::npos) return usage("--set wants name=value");
@@ -443,8 +444,8 @@ int main(int argc, char** argv) {
         e.toeOffCorrectionS = value;
       else if (key == "fs_corr")
         e.footStrikeCorrectionS = value;
-      else
-        return usage("unknown --set name " + key);
+      else if (const std::string why = setParam(tried, key, kv.substr(eq + 1)); !why.empty())
+        return usage("unknown --set name " + key + " (" + why + ")"); // any parameter of the table, by its name
     } else if (a == "--dump" && i + 1 < argc) {
       dump = argv[++i];
     } else if (a == "--choose" && i + 1 < argc) {
