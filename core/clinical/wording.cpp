@@ -67,8 +67,14 @@ std::string plausibilityHeadline(const AnalysisResult& r) {
     }
   }
   std::string line;
+  // Stage 0 swapped a leg's sensors back (core/gait/assignment.h): said first, never silently.
+  for (const SensorReassignment& ra : r.reassignedSensors) {
+    const std::string leg(sideName(ra.side));
+    line += (line.empty() ? "" : " ") + std::string("The ") + leg + " thigh and shank sensors were swapped in the " +
+            "recording: the analysis swapped them back (check the placement or the column names).";
+  }
   if (!r.qualityNotes.empty()) {
-    line = "Not trusted: " + r.qualityNotes.front().cause;
+    line += (line.empty() ? "" : " ") + std::string("Not trusted: ") + r.qualityNotes.front().cause;
     if (r.qualityNotes.size() > 1) line += " (and " + std::to_string(r.qualityNotes.size() - 1) + " more)";
     line += ".";
   }

@@ -20,8 +20,9 @@ std::vector<std::string> qualitySummary(const AnalysisResult& result);
 // The walk's distance, speed and cadence are not trusted (a walk-level plausibility flag).
 inline bool walkFiguresTrusted(const AnalysisResult& result) { return result.quality == 0; }
 
-// One line for the top of a window or page when a plausibility check flagged anything: the
-// walk's first cause, or how many strides hold implausible values. Empty when nothing did.
+// One line for the top of a window or page when the analysis swapped sensors back or a
+// plausibility check flagged anything: the legs reassigned, the walk's first cause, or how many
+// strides hold implausible values. Empty when none of these.
 std::string plausibilityHeadline(const AnalysisResult& result);
 
 // "estimated from this walk", "entered by the clinician", ...

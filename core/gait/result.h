@@ -209,6 +209,13 @@ struct QualityNote {
   std::string cause;
 };
 
+// A leg whose thigh and shank streams the analysis swapped back (core/gait/assignment.h): the
+// recording named them the other way round.
+struct SensorReassignment {
+  Side side = Side::Left;
+  double shankToThighSwing = kNaN; // the evidence, as recorded: named shank rms rate / named thigh's
+};
+
 struct AnalysisResult {
   int schemaVersion = 1;
   double rateHz = 0.0;
@@ -232,6 +239,9 @@ struct AnalysisResult {
   std::vector<Turn> turns;
   std::vector<Footprint> footprints; // both standing footprints first, then in foot-strike order
   std::vector<std::string> warnings;
+  // The legs whose thigh and shank streams were swapped back before the analysis (empty: every
+  // stream analysed as the recording named it).
+  std::vector<SensorReassignment> reassignedSensors;
   // Why the walk's own figures (distance, walking speed, cadence) or all its figures are not
   // trusted: the union of the notes' flags, and the notes in bit order. 0: nothing found.
   std::uint32_t quality = 0;

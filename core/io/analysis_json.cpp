@@ -350,6 +350,24 @@ void writeAnalysisJson(const gt::AnalysisResult& r, const Provenance& provenance
   for (const std::string& warning : r.warnings) w.value(warning);
   w.endArray();
 
+  // Only when stage 0 swapped a leg's streams back: an analysis without the key analysed every
+  // stream as the recording named it (as every analysis before the stage existed did).
+  if (!r.reassignedSensors.empty()) {
+    w.key("reassigned_sensors");
+    w.beginArray();
+    for (const gt::SensorReassignment& ra : r.reassignedSensors) {
+      w.beginObject();
+      w.key("side");
+      w.value(gt::sideName(ra.side));
+      w.key("swapped");
+      w.value("thigh_shank");
+      w.key("shank_to_thigh_swing");
+      w.value(ra.shankToThighSwing);
+      w.endObject();
+    }
+    w.endArray();
+  }
+
   w.key("quality");
   w.beginArray();
   for (const gt::QualityNote& note : r.qualityNotes) {
@@ -468,6 +486,17 @@ gt::AnalysisResult parseAnalysisJson(std::string_view text, std::string_view nam
 
   for (const json::Value& item : in.array(root, "warnings")) {
     r.warnings.push_back(in.require(item, json::Value::Type::String, "each warning").text);
+  }
+
+  const bool reassigned = std::any_of(root.members.begin(), root.members.end(),
+                                      [](const json::Member& m) { return m.key == "reassigned_sensors"; });
+  if (reassigned) {
+    for (const json::Value& item : in.array(root, "reassigned_sensors")) {
+      const json::Value& entry = in.element(item, "reassigned_sensors");
+      if (in.string(entry, "swapped") != "thigh_shank")
+        in.fail(in.member(entry, "swapped"), "'swapped' must be \"thigh_shank\" (see docs/formats.md)");
+      r.reassignedSensors.push_back({in.side(entry), in.number(entry, "shank_to_thigh_swing")});
+    }
   }
 
   // Analyses stored before the plausibility checks existed lack the walk's quality: nothing

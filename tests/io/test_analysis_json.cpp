@@ -100,6 +100,7 @@ gt::AnalysisResult fullResult() {
   r.qualityNotes = {{gt::kQualityTimeMismatch, "walking time 3605.0 s but the strides last 48.1 s"},
                     {gt::kQualitySwappedSensors, "the left shank swings less than the left thigh"}};
   r.quality = gt::kQualityTimeMismatch | gt::kQualitySwappedSensors;
+  r.reassignedSensors = {{gt::Side::Right, 0.5714285714285714}};
   return r;
 }
 
@@ -254,7 +255,26 @@ private slots:
       QCOMPARE(b.qualityNotes[i].flag, a.qualityNotes[i].flag);
       QCOMPARE(b.qualityNotes[i].cause, a.qualityNotes[i].cause);
     }
+    QCOMPARE(b.reassignedSensors.size(), a.reassignedSensors.size());
+    for (std::size_t i = 0; i < a.reassignedSensors.size(); ++i) {
+      QCOMPARE(b.reassignedSensors[i].side, a.reassignedSensors[i].side);
+      CHECK_SAME(b.reassignedSensors[i].shankToThighSwing, a.reassignedSensors[i].shankToThighSwing);
+    }
     QVERIFY(b.poses.empty());
+  }
+  // The legs stage 0 swapped back: written only when there are some (an analysis without the
+  // key swapped none), and a swap the reader does not know is refused.
+  void reassignedSensors_writtenOnlyWhenSomeAndChecked() {
+    gt::AnalysisResult none = fullResult();
+    none.reassignedSensors.clear();
+    QVERIFY(written(none).find("reassigned_sensors") == std::string::npos);
+    QVERIFY(gt::io::parseAnalysisJson(written(none), "none.json", nullptr).reassignedSensors.empty());
+    const std::string text = written(fullResult());
+    QVERIFY(text.find("\"side\": \"right\",\n      \"swapped\": \"thigh_shank\"") != std::string::npos);
+    std::string bad = text;
+    bad.replace(bad.find("\"thigh_shank\""), 13, "\"left_right\"");
+    const gt::io::ParseError e = parseError(bad);
+    QVERIFY2(e.message.find("'swapped' must be") != std::string::npos, e.what());
   }
   void names_followTheSchema() {
     const std::string text = written(fullResult());

@@ -164,6 +164,21 @@ private slots:
     QVERIFY(!longWalk(gt::test::makeWalk(w)));
   }
 
+  // The legs stage 0 swapped back lead the headline, before any plausibility cause: never silent.
+  void plausibilityHeadline_namesTheReassignedLegFirst() {
+    gt::AnalysisResult r;
+    QVERIFY(plausibilityHeadline(r).empty());
+    r.reassignedSensors = {{gt::Side::Right, 0.57}};
+    r.qualityNotes = {{gt::kQualityTimeMismatch, "walking time 60.0 s but the strides last 40.0 s"}};
+    r.quality = gt::kQualityTimeMismatch;
+    const std::string line = plausibilityHeadline(r);
+    QVERIFY2(
+        line.rfind("The right thigh and shank sensors were swapped in the recording: the analysis swapped them back",
+                   0) == 0,
+        line.c_str());
+    QVERIFY2(line.find("Not trusted: walking time 60.0 s") != std::string::npos, line.c_str());
+  }
+
   void qualitySummary_countsEachFlagInWords() {
     gt::AnalysisResult r;
     r.strides.resize(5);

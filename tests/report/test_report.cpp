@@ -125,6 +125,21 @@ private slots:
     QVERIFY(text.contains("Not trusted: walking time 3640.0 s but the strides last 40.0 s"));
   }
 
+  // A leg whose sensors the analysis swapped back: the report says so above the figures, which
+  // stay trusted (the swap mended them; the warning keeps the evidence).
+  void reassignedSensors_saidAboveTheFigures() {
+    gt::AnalysisResult r = gt::test::makeWalk(normalWalk());
+    r.reassignedSensors = {{gt::Side::Left, 0.54}};
+    QTemporaryDir dir;
+    const QString path = dir.filePath("reassigned.pdf");
+    gt::report::writeReportPdf(path.toStdString(), {header("2026-03-01"), &r}, nullptr, options(Paper::A4));
+    const QString text = gt::test::pdfText(path).simplified();
+    QVERIFY2(text.contains("The left thigh and shank sensors were swapped in the recording: the analysis swapped "
+                           "them back"),
+             qPrintable(text.left(2000)));
+    QVERIFY(!gt::test::lineWith(gt::test::pdfText(path), "Walking speed (m/s)").contains("not trusted"));
+  }
+
   void hemiplegicLongWalkAgainstAnEarlierSession_onLetter() {
     const gt::AnalysisResult earlier = gt::test::makeWalk(normalWalk());
     const gt::AnalysisResult now = gt::test::makeWalk(hemiplegicWalk());
