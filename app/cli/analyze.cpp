@@ -81,6 +81,10 @@ void printSummary(const std::string& input, const Recording& recording, const An
     std::cout << " (not measured across " << r.distanceNotMeasured.size() << " gap(s) inside the walking)";
   std::cout << ", speed " << fixed(r.walkingSpeedMS, 2, "m/s") << ", cadence "
             << fixed(r.cadenceStepsMin, 1, "steps/min") << (r.quality != 0 ? " (not trusted: see below)" : "") << "\n";
+  // A leg whose sensors stage 0 swapped back (core/gait/assignment.h): said first, as the
+  // figures of that leg are from the streams the recording named the other way round.
+  for (const SensorReassignment& ra : r.reassignedSensors)
+    std::cout << "warning: reassigned_sensors: " << reassignmentWarning(ra) << "\n";
   // One line per walk-level plausibility flag, naming its likely cause (core/gait/plausibility.h).
   for (const QualityNote& note : r.qualityNotes)
     std::cout << "warning: " << qualityFlagNames(note.flag).front() << ": " << note.cause << "\n";

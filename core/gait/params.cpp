@@ -175,6 +175,15 @@ struct Table {
   Table();
 };
 
+void assignmentFields(Table& t) {
+  using S = AssignmentParams;
+  Group<S>(t.fields, t.groups, "assignment", "AssignmentParams", &PipelineParams::assignment)
+      .flag(GT_MEMBER(correctThighShankSwap),
+            "swap a leg's thigh and shank streams back when the data say they are swapped (said in the result)")
+      .number(GT_MEMBER(maxShankToThighSwing), "1",
+              "a named shank turning slower than this share of its named thigh's rate: the two are swapped");
+}
+
 void cleaningFields(Table& t) {
   using S = CleaningParams;
   Group<S>(t.fields, t.groups, "cleaning", "CleaningParams", &PipelineParams::cleaning)
@@ -358,6 +367,7 @@ void subjectFields(Table& t) {
 #undef GT_MEMBER
 
 Table::Table() {
+  assignmentFields(*this);
   cleaningFields(*this);
   orientationFields(*this);
   alignmentFields(*this);

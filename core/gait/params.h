@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/gait/alignment.h"
+#include "core/gait/assignment.h"
 #include "core/gait/bouts.h"
 #include "core/gait/cleaning.h"
 #include "core/gait/events.h"
@@ -23,6 +24,7 @@
 namespace gt {
 
 struct PipelineParams {
+  AssignmentParams assignment;
   CleaningParams cleaning;
   OrientationParams orientation;
   AlignmentParams alignment;

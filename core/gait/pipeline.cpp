@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/gait/pipeline.h"
 #include "core/gait/alignment.h"
+#include "core/gait/assignment.h"
 #include "core/gait/bouts.h"
 #include "core/gait/calibration.h"
 #include "core/gait/footprints.h"
@@ -286,17 +287,17 @@ void describeBouts(const WalkingFound& walk, const Calibrated& cal, const Orient
   }
 }
 
-} // namespace
-
-AnalysisResult analyze(const Recording& rec, const PipelineParams& params, ProgressSink* progress) {
-  if (rec.frames.empty()) throw AnalysisError{"the recording holds no samples"};
-  if (!(rec.rateHz >= 50.0 && rec.rateHz <= 1000.0))
-    throw AnalysisError{"sampling rate " + fixedDecimals(rec.rateHz, 1) + " Hz is outside 50-1000 Hz"};
+// Stages 1-11 over a recording whose streams are on their segments; `reassignments` says which
+// legs stage 0 swapped back to get there.
+AnalysisResult analyzeAssigned(const Recording& rec, const PipelineParams& params, ProgressSink* progress,
+                               std::vector<SensorReassignment> reassignments) {
   const double rate = rec.rateHz;
   AnalysisResult result;
   result.rateHz = rate;
   result.t0S = rec.t0S;
   result.warnings = rec.warnings;
+  for (const SensorReassignment& r : reassignments) result.warnings.push_back(reassignmentWarning(r));
+  result.reassignedSensors = std::move(reassignments);
   report(progress, 0.0, "checking the recording");
   Oriented o = frameTiming(rec);
   append(result.warnings, gapWarnings(rec));
@@ -376,6 +377,24 @@ AnalysisResult analyze(const Recording& rec, const PipelineParams& params, Progr
   for (std::size_t k = 0; k < o.n; ++k) result.poses[k].index = rec.frames[k].index;
   report(progress, 1.0, "done");
   return result;
+}
+
+} // namespace
+
+AnalysisResult analyze(const Recording& rec, const PipelineParams& params, ProgressSink* progress) {
+  if (rec.frames.empty()) throw AnalysisError{"the recording holds no samples"};
+  if (!(rec.rateHz >= 50.0 && rec.rateHz <= 1000.0))
+    throw AnalysisError{"sampling rate " + fixedDecimals(rec.rateHz, 1) + " Hz is outside 50-1000 Hz"};
+  // Stage 0: the streams onto the segments they measured (a too short recording is refused by
+  // stage 1, with its reason). The walking is found from the streams as named: the shanks' rate
+  // finds it, and a thigh in a shank's place swings enough to find it too.
+  if (!params.assignment.correctThighShankSwap || rec.durationS() < 3.0)
+    return analyzeAssigned(rec, params, progress, {});
+  const SegmentAssignment assignment =
+      decideAssignment(walkingRateRms(rec.frames, firstWalking(rec, params.events).walking), params.assignment);
+  if (!assignment.anySwapped()) return analyzeAssigned(rec, params, progress, {});
+  // A copy only when a leg is swapped: the samples are floats so that an hour fits twice.
+  return analyzeAssigned(reassigned(rec, assignment), params, progress, reassignmentsOf(assignment));
 }
 
 } // namespace gt

@@ -6,6 +6,7 @@
 // anchored on the foot that is on the ground now); events and strides follow with the
 // look-ahead their definitions need (half a cycle for events, the closing stance for a stride).
 // The offline pass over the finished recording refines all of it.
+#include "core/gait/assignment.h"
 #include "core/gait/live_window.h"
 #include "core/gait/math.h"
 #include "core/gait/parameters.h"
@@ -95,6 +96,7 @@ struct StreamingAnalyzer::Impl {
   double alignWindowS = 0.0;
   std::deque<bool> walkingFlags;
   RunningMean walkingPower;
+  SegmentAssignment assignment; // stage 0, decided once, when the alignment is found
 
   // Alignment. The filters start from the standing attitude: the rotation from standing is
   // measured from it.
@@ -191,7 +193,9 @@ struct StreamingAnalyzer::Impl {
     return f;
   }
 
-  void process(const Frame& raw, Update& up) {
+  void process(const Frame& named, Update& up) {
+    Frame raw = named;
+    reassign(raw, assignment);
     const double dt = haveLast ? static_cast<double>(raw.index - lastIndex) / rate : 1.0 / rate;
     const bool gap = haveLast && raw.index - lastIndex > 1;
     lastIndex = raw.index;
@@ -256,10 +260,41 @@ struct StreamingAnalyzer::Impl {
     return FrameRange{walking.size() - len, walking.size()};
   }
 
+  // Stage 0 (core/gait/assignment.h) over the walking seen so far, with analyze()'s rule: a leg
+  // whose thigh and shank are swapped has every per-sensor state exchanged, as if the streams
+  // had been named right from the start, and process() exchanges the frames that follow.
+  void assignSegments(const std::vector<bool>& walking, Update& up) {
+    PerSegment<double> sum{}, rms = PerSegment<double>::filled(kNaN);
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < walking.size(); ++k) {
+      if (!walking[k]) continue;
+      for (Segment s : kAllSegments) sum[s] += at(gyrRef, s)[k].squaredNorm(); // the norm is the sensor's
+      ++n;
+    }
+    if (n > 0)
+      for (Segment s : kAllSegments) rms[s] = std::sqrt(sum[s] / static_cast<double>(n));
+    assignment = decideAssignment(rms, p.assignment);
+    for (Side side : kBothSides) {
+      if (!assignment.thighShankSwapped[side]) continue;
+      const auto a = static_cast<std::size_t>(thighOf(side)), b = static_cast<std::size_t>(shankOf(side));
+      std::swap(filters[a], filters[b]);
+      std::swap(gravity[a], gravity[b]);
+      std::swap(preFilter[a], preFilter[b]);
+      std::swap(qRef[a], qRef[b]);
+      std::swap(gyrRef[a], gyrRef[b]);
+      std::swap(accRef[a], accRef[b]);
+      std::swap(standingAttitude[a], standingAttitude[b]);
+      for (Frame& f : rawHistory) std::swap(f.imu[a], f.imu[b]);
+    }
+    for (const SensorReassignment& r : reassignmentsOf(assignment)) up.warnings.push_back(reassignmentWarning(r));
+  }
+
   void tryAlign(Update& up) {
     const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
     const std::optional<FrameRange> w = alignmentWindow(walking, up);
     if (!w) return;
+    // The walking found so far came from the streams as named, as offline (pipeline.cpp).
+    assignSegments(walking, up);
     PerSegment<double> angle{};
     for (Segment s : kAllSegments) {
       const std::vector<Eigen::Vector3d> acc(at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w->begin),

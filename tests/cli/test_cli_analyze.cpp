@@ -101,9 +101,11 @@ private slots:
     QCOMPARE(value("subject.thigh_length_m"), std::string("0.45"));
     QCOMPARE(value("subject.hip_width_m"), std::string("0.21"));
   }
-  // Issue 14 item 4: the demo walk with its thigh and shank columns swapped warns, naming the
-  // likely cause, and says its figures are not trusted.
-  void swappedColumns_warnOneLineNamingTheCause() {
+  // The demo walk with its left thigh and shank columns swapped: stage 0 swaps them back and
+  // the CLI says so in one warning line naming the leg and the evidence; with the correction
+  // off, the plausibility table's line names the likely cause instead (issue 14 item 4) and
+  // the figures are not trusted.
+  void swappedColumns_swappedBackWithOneWarningLine() {
     QTemporaryDir dir;
     std::string text = gt::io::readFile(std::string(GT_SOURCE_DIR) + "/resources/demo/demo-normal.csv");
     const std::size_t header = text.find("time_s,");
@@ -113,9 +115,18 @@ private slots:
         line.replace(p, std::strlen(a), b);
     }
     text.replace(header, line.size(), line);
-    const Run r = run({"analyze", write(dir, "swapped.csv", text)});
+    const QString input = write(dir, "swapped.csv", text);
+    const Run fixed = run({"analyze", input});
+    QCOMPARE(fixed.exitCode, 0);
+    const QStringList said = fixed.out.split('\n').filter("warning: reassigned_sensors: ");
+    QCOMPARE(said.size(), 1);
+    QVERIFY2(said[0].contains("the left thigh and shank sensors were swapped") && said[0].contains("swapped them back"),
+             qPrintable(said[0]));
+    QVERIFY2(!fixed.out.contains("warning: swapped_sensors"), qPrintable(fixed.out));
+    const Run r = run({"analyze", input, "--param", "assignment.correct_thigh_shank_swap=false"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.contains("(not trusted: see below)"), qPrintable(r.out));
+    QVERIFY2(!r.out.contains("reassigned_sensors"), qPrintable(r.out));
     const QStringList lines = r.out.split('\n').filter("warning: swapped_sensors: ");
     QCOMPARE(lines.size(), 1);
     QVERIFY2(lines[0].contains("left thigh") && lines[0].contains("thigh and shank sensors swapped"),

@@ -36,6 +36,7 @@ template <class S, class... A> constexpr std::size_t memberCount() {
 // (the test says so when PipelineParams grows).
 const std::map<std::string, std::size_t>& structMemberCounts() {
   static const std::map<std::string, std::size_t> m = {
+      {"AssignmentParams", memberCount<AssignmentParams>()},
       {"CleaningParams", memberCount<CleaningParams>()},
       {"OrientationParams", memberCount<OrientationParams>()},
       {"AlignmentParams", memberCount<AlignmentParams>()},
@@ -70,8 +71,8 @@ std::string declaredName(const std::string& line) {
 // failure can say which field the table is missing, not only that one is.
 std::set<std::string> declaredMembers(const std::string& type) {
   std::set<std::string> names;
-  for (const char* header : {"alignment.h", "cleaning.h", "events.h", "orientation.h", "result.h", "spatial.h",
-                             "params.h", "streaming.h", "pipeline.h", "bouts.h", "plausibility.h"}) {
+  for (const char* header : {"alignment.h", "assignment.h", "cleaning.h", "events.h", "orientation.h", "result.h",
+                             "spatial.h", "params.h", "streaming.h", "pipeline.h", "bouts.h", "plausibility.h"}) {
     std::ifstream in(std::string(GT_SOURCE_DIR) + "/core/gait/" + header);
     std::string line;
     bool inside = false;

@@ -161,10 +161,17 @@ private slots:
   }
 
   // Issue 14 item 4: "Thigh and shank columns swapped: 2 left strides, cadence 78, no warning".
+  // The analysis swaps such legs back (stage 0, tests/gait/test_assignment.cpp); a swap it
+  // leaves as named, here with the correction off, is named by this check.
+  static PipelineParams asNamed() {
+    PipelineParams p;
+    p.assignment.correctThighShankSwap = false;
+    return p;
+  }
   void thighAndShankSwapped_areNamed() {
     std::string text = swapColumns(demoText(), "left_thigh", "left_shank");
     text = swapColumns(text, "right_thigh", "right_shank");
-    const AnalysisResult r = analyze(io::parseRecordingCsv(text, "swapped.csv"));
+    const AnalysisResult r = analyze(io::parseRecordingCsv(text, "swapped.csv"), asNamed());
     const QualityNote* note = noteOf(r, kQualitySwappedSensors);
     QVERIFY(note);
     QVERIFY2(contains(note->cause, "thigh and shank sensors swapped"), note->cause.c_str());
@@ -174,7 +181,7 @@ private slots:
 
   void oneLegSwapped_namesThatLegOnly() {
     const std::string text = swapColumns(demoText(), "left_thigh", "left_shank");
-    const AnalysisResult r = analyze(io::parseRecordingCsv(text, "left-swapped.csv"));
+    const AnalysisResult r = analyze(io::parseRecordingCsv(text, "left-swapped.csv"), asNamed());
     const QualityNote* note = noteOf(r, kQualitySwappedSensors);
     QVERIFY(note);
     QVERIFY2(contains(note->cause, "left shank") && !contains(note->cause, "right"), note->cause.c_str());
@@ -280,6 +287,12 @@ private slots:
       for (const fs::path& f : files) {
         const AnalysisResult r = analyze(io::readRecordingCsv(f.string()));
         ++walks;
+        // Stage 0 swaps back only the two walks whose left thigh and shank columns are swapped
+        // (real-marpino-dev walk06 and walk08), and only their left legs.
+        const std::string walk = std::string(group) + "/" + f.stem().string();
+        const bool mislabelled = walk == "real-marpino-dev/walk06" || walk == "real-marpino-dev/walk08";
+        QCOMPARE(r.reassignedSensors.size(), std::size_t(mislabelled ? 1 : 0));
+        if (mislabelled) QCOMPARE(r.reassignedSensors.front().side, Side::Left);
         if (r.quality == 0) continue;
         ++flagged;
         if (std::string(group) == "real-marzia") ++marziaFlagged;

@@ -452,9 +452,10 @@ private slots:
 
   // Last: it replaces the demo. With the affected side entered, the parameters compare the
   // affected side against the sound side.
-  // Issue 10 item 3, issue 14 item 4, issue 15: the demo with the left thigh and shank columns
-  // swapped says so in one line at the top, and each left stride names its reason.
-  void swappedSensors_oneLineAtTheTopAndTheReasonPerStride() {
+  // The demo with the left thigh and shank columns swapped: the analysis swaps them back (stage
+  // 0, core/gait/assignment.h) and says so in one line at the top, as a notice; the left leg's
+  // strides are then analysed, none left out as swapped, and the walk's figures are trusted.
+  void swappedSensors_swappedBackAndSaidInOneLineAtTheTop() {
     QTemporaryDir dir;
     QFile demo(test::demoPath());
     QVERIFY(demo.open(QIODevice::ReadOnly));
@@ -475,8 +476,9 @@ private slots:
     w_->openFile(path);
     QVERIFY(loaded.wait(60000));
     QVERIFY(w_->messages()->isVisible());
-    QCOMPARE(w_->messages()->kind(), MessageBar::Kind::Error);
-    QVERIFY2(w_->messages()->text().contains(QStringLiteral("thigh and shank sensors swapped")),
+    QCOMPARE(w_->messages()->kind(), MessageBar::Kind::Notice);
+    QVERIFY2(w_->messages()->text().contains(QStringLiteral(
+                 "left thigh and shank sensors were swapped in the recording: the analysis swapped them back")),
              qPrintable(w_->messages()->text()));
     const QAbstractItemModel* table = w_->strides()->view()->model();
     const int quality = table->columnCount() - 1;
@@ -485,15 +487,13 @@ private slots:
       if (model_->result().strides[static_cast<std::size_t>(row)].side != Side::Left) continue;
       ++leftRows;
       const QString reason = table->index(row, quality).data().toString();
-      QVERIFY2(reason.contains(QStringLiteral("not in means")) && reason.contains(QStringLiteral("swapped")),
-               qPrintable(reason));
+      QVERIFY2(!reason.contains(QStringLiteral("swapped")), qPrintable(reason));
     }
-    QVERIFY(leftRows > 0);
-    // The walk's figures are marked in the parameter panel, not judged.
+    QVERIFY(leftRows > 10);
     const QList<QTableWidgetItem*> speed =
         w_->parameters()->table()->findItems(QStringLiteral("Walking speed"), Qt::MatchStartsWith);
     QCOMPARE(speed.size(), 1);
-    QVERIFY(w_->parameters()->table()->item(speed[0]->row(), 1)->text().contains(QStringLiteral("not trusted")));
+    QVERIFY(!w_->parameters()->table()->item(speed[0]->row(), 1)->text().contains(QStringLiteral("not trusted")));
   }
 
   void hemiplegicDemo_withTheAffectedSide() {
