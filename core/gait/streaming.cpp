@@ -268,7 +268,8 @@ struct StreamingAnalyzer::Impl {
     std::size_t n = 0;
     for (std::size_t k = 0; k < walking.size(); ++k) {
       if (!walking[k]) continue;
-      for (Segment s : kAllSegments) sum[s] += at(gyrRef, s)[k].squaredNorm(); // the norm is the sensor's
+      // The rate less its standing offset, in the reference frame: its norm is the sensor's.
+      for (Segment s : kAllSegments) sum[s] += at(gyrRef, s)[k].squaredNorm();
       ++n;
     }
     if (n > 0)
@@ -276,15 +277,16 @@ struct StreamingAnalyzer::Impl {
     assignment = decideAssignment(rms, p.assignment);
     for (Side side : kBothSides) {
       if (!assignment.thighShankSwapped[side]) continue;
-      const auto a = static_cast<std::size_t>(thighOf(side)), b = static_cast<std::size_t>(shankOf(side));
-      std::swap(filters[a], filters[b]);
-      std::swap(gravity[a], gravity[b]);
-      std::swap(preFilter[a], preFilter[b]);
-      std::swap(qRef[a], qRef[b]);
-      std::swap(gyrRef[a], gyrRef[b]);
-      std::swap(accRef[a], accRef[b]);
-      std::swap(standingAttitude[a], standingAttitude[b]);
-      for (Frame& f : rawHistory) std::swap(f.imu[a], f.imu[b]);
+      const Segment t = thighOf(side), sh = shankOf(side);
+      const auto exchange = [&](auto& perSensor) { std::swap(at(perSensor, t), at(perSensor, sh)); };
+      exchange(filters);
+      exchange(gravity);
+      exchange(preFilter);
+      exchange(qRef);
+      exchange(gyrRef);
+      exchange(accRef);
+      exchange(standingAttitude);
+      for (Frame& f : rawHistory) exchange(f.imu);
     }
     for (const SensorReassignment& r : reassignmentsOf(assignment)) up.warnings.push_back(reassignmentWarning(r));
   }
