@@ -19,32 +19,52 @@ Eigen::Vector3d axisAt(const SegmentAngles& ang, Segment seg, double p, std::siz
   return Eigen::Vector3d((1.0 - f) * ang.axis(seg, i) + f * ang.axis(seg, k));
 }
 
+// The stride's direction as its own integration measured it, if it has one and moved.
+std::optional<Eigen::Vector3d> strideVector(const PerSide<LegTrack>& legs, const StrideRef& ref) {
+  const std::vector<StanceToStance>& sl = legs[ref.side].integrations;
+  if (ref.j >= sl.size() || !sl[ref.j].valid) return std::nullopt;
+  const Eigen::Vector3d stride = horizontal(sl[ref.j].endFlatM - sl[ref.j].startFlatM);
+  if (stride.norm() < 0.05) return std::nullopt; // shuffling on the spot says nothing about lengths
+  return stride;
+}
+
+std::optional<PendulumCoefficients> pendulumOf(const PerSide<LegTrack>& legs, const StrideRef& ref,
+                                               const SegmentAngles& ang, std::size_t n) {
+  const std::optional<Eigen::Vector3d> stride = strideVector(legs, ref);
+  if (!ref.other || !stride) return std::nullopt;
+  const Side s = ref.side, o = otherSide(ref.side);
+  const double tc = legs[o].stances[*ref.other].footStrikePos, tb = legs[s].stances[ref.j + 1].footStrikePos;
+  const Eigen::Vector3d e = stride->normalized();
+  auto axis = [&](Segment seg, double p) { return axisAt(ang, seg, p, n); };
+  return PendulumCoefficients{
+      e.dot(axis(thighOf(o), tc) - axis(thighOf(s), tc) + axis(thighOf(s), tb) - axis(thighOf(o), tb)),
+      e.dot(axis(shankOf(o), tc) - axis(shankOf(s), tc) + axis(shankOf(s), tb) - axis(shankOf(o), tb))};
+}
+
 // The row of one stride, if its integrations and the other foot's are usable.
 std::optional<LengthEquation> equationOf(const PerSide<LegTrack>& legs, const StrideRef& ref, const SegmentAngles& ang,
                                          const std::vector<double>& heading, double w) {
-  if (!ref.other) return std::nullopt;
-  const std::size_t n = heading.size();
+  const std::optional<PendulumCoefficients> pendulum = pendulumOf(legs, ref, ang, heading.size());
+  if (!pendulum) return std::nullopt;
   const LegTrack& S = legs[ref.side];
   const LegTrack& O = legs[otherSide(ref.side)];
   const std::size_t j = ref.j, c = *ref.other;
   const std::vector<StanceToStance>& sl = S.integrations;
   const std::vector<StanceToStance>& ol = O.integrations;
-  if (j >= sl.size() || !sl[j].valid || c >= ol.size() || !ol[c].valid || !ol[c - 1].valid) return std::nullopt;
+  if (c >= ol.size() || !ol[c].valid || !ol[c - 1].valid) return std::nullopt;
   const double tc = O.stances[c].footStrikePos, tb = S.stances[j + 1].footStrikePos;
   const Eigen::Vector3d dS = sl[j].ankleAt(tc) - sl[j].startFlatM;
   const Eigen::Vector3d dObackTc = ol[c - 1].ankleAt(tc) - ol[c - 1].endFlatM;
   const Eigen::Vector3d dO = ol[c].ankleAt(tb) - ol[c].startFlatM;
   const Eigen::Vector3d dSbackTb = sl[j].ankleAt(tb) - sl[j].endFlatM;
-  const Eigen::Vector3d stride = horizontal(sl[j].endFlatM - sl[j].startFlatM);
-  if (stride.norm() < 0.05) return std::nullopt; // shuffling on the spot says nothing about lengths
+  const Eigen::Vector3d stride = *strideVector(legs, ref);
   const Eigen::Vector3d e = stride.normalized();
-  auto axis = [&](Segment seg, double p) { return axisAt(ang, seg, p, n); };
-  const Side s = ref.side, o = otherSide(ref.side);
+  const Side s = ref.side;
   LengthEquation eq;
   eq.measuredM = stride.norm();
   eq.knownM = e.dot(dS - dObackTc + dO - dSbackTb + hipOffsetM(s, tc, heading, w) - hipOffsetM(s, tb, heading, w));
-  eq.thighCoef = e.dot(axis(thighOf(o), tc) - axis(thighOf(s), tc) + axis(thighOf(s), tb) - axis(thighOf(o), tb));
-  eq.shankCoef = e.dot(axis(shankOf(o), tc) - axis(shankOf(s), tc) + axis(shankOf(s), tb) - axis(shankOf(o), tb));
+  eq.thighCoef = pendulum->thighCoef;
+  eq.shankCoef = pendulum->shankCoef;
   return eq;
 }
 
@@ -88,6 +108,7 @@ LengthEquations lengthEquations(const PerSide<LegTrack>& legs, const std::vector
   out.rowOf.resize(refs.size());
   for (std::size_t r = 0; r < refs.size(); ++r) {
     if (equationOfRef[r]) out.rowOf[r] = sortedPosOfEquation[*equationOfRef[r]];
+    out.pendulumOf.push_back(pendulumOf(legs, refs[r], ang, heading.size()));
   }
   return out;
 }

@@ -29,9 +29,19 @@ Eigen::Vector3d hipOffsetM(Side from, double position, const std::vector<double>
 // Eq. 16's rows, with the ankles' own measured motion around each foot strike (see
 // docs/design.md): each stride with one foot strike of the other foot inside it gives
 // |stride| = known + l_t * thighCoef + l_s * shankCoef.
+// A stride's double pendulum (thigh and shank as links from the hips, the feet's roll left out):
+// along the stride's direction, the two steps at the other foot's strike and at this foot's
+// next strike add up to thighM * thighCoef + shankM * shankCoef. Eq. 16's rows share it.
+struct PendulumCoefficients {
+  double thighCoef = 0.0;
+  double shankCoef = 0.0;
+};
 struct LengthEquations {
   std::vector<LengthEquation> rows;              // in time order of their strides (the convergence follows the walk)
   std::vector<std::optional<std::size_t>> rowOf; // per stride given: its row, if it has one
+  // Per stride given, where it has the other foot's strike and its own integration; also where
+  // the other foot's integrations, which only the row's known term needs, are missing.
+  std::vector<std::optional<PendulumCoefficients>> pendulumOf;
 };
 LengthEquations lengthEquations(const PerSide<LegTrack>& legs, const std::vector<StrideRef>& strides,
                                 const SegmentAngles& angles, const std::vector<double>& walkingHeadingRad,

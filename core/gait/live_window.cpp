@@ -161,6 +161,7 @@ LengthEquations LiveWindow::combinedEquations(const LengthEquations& window, con
   LengthEquations out;
   out.rows.assign(rows_.begin(), rows_.end());
   out.rowOf.assign(window.rowOf.size(), std::nullopt);
+  out.pendulumOf = window.pendulumOf; // per stride given now: the pendulum's scale is the window's
   for (std::size_t r = 0; r < window.rowOf.size(); ++r) {
     if (!take[r] || !window.rowOf[r]) continue;
     out.rowOf[r] = out.rows.size();

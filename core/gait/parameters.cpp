@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 namespace gt {
 
@@ -63,6 +65,38 @@ void setSpatial(Stride& st, const StrideRef& ref, const StanceToStance& integ,
       st.stepWidthM = std::abs(rel.x() * e.y() - rel.y() * e.x());
     }
   }
+  st.speedMS = st.strideLengthM / st.cycleTimeS;
+}
+
+// The double pendulum's stride of each stride given (lengths.h) at the limb lengths in use, and
+// the walk's median ratio of integrated strides to it (NaN when no stride has a pendulum).
+struct PendulumScale {
+  double ratio = kNaN;
+  std::vector<double> strideM; // per stride given, NaN where it has none
+};
+PendulumScale pendulumScale(const StrideInput& in) {
+  PendulumScale out;
+  std::vector<double> ratios;
+  const LimbLengths& limbs = in.lengths.limbs;
+  for (std::size_t r = 0; r < in.strides.size(); ++r) {
+    const auto& coef = in.equations.pendulumOf[r];
+    const StanceToStance& integ = in.legs[in.strides[r].side].integrations[in.strides[r].j];
+    const double p = coef ? limbs.thighM * coef->thighCoef + limbs.shankM * coef->shankCoef : kNaN;
+    out.strideM.push_back(p);
+    if (p > 0.05 && integ.valid) ratios.push_back(horizontal(integ.endFlatM - integ.startFlatM).norm() / p);
+  }
+  if (!ratios.empty()) out.ratio = median(ratios);
+  return out;
+}
+
+// SpatialParams::pendulumStrideWeight: a straight stride's length mixed with its pendulum's.
+void mixPendulum(Stride& st, double pendulumStrideM, double ratio, const SpatialParams& sp) {
+  if (sp.pendulumStrideWeight <= 0.0 || !std::isfinite(pendulumStrideM) || !std::isfinite(st.strideLengthM) ||
+      (st.quality & kQualityTurn))
+    return;
+  if (!(ratio >= sp.pendulumRatioMin && ratio <= sp.pendulumRatioMax)) return;
+  const double pendulumM = ratio * pendulumStrideM;
+  st.strideLengthM = (1.0 - sp.pendulumStrideWeight) * st.strideLengthM + sp.pendulumStrideWeight * pendulumM;
   st.speedMS = st.strideLengthM / st.cycleTimeS;
 }
 
@@ -184,6 +218,7 @@ std::vector<Stride> strideParameters(const StrideInput& in, const SubjectInfo& s
   const PerSide<double> driftLimitMs = driftLimitsMs(in.legs, sp);
   const double standingKnee =
       std::isfinite(subject.standingKneeFlexionDeg) ? subject.standingKneeFlexionDeg / kDegPerRad : 0.0;
+  const PendulumScale pendulum = pendulumScale(in);
   std::vector<Stride> strides;
   for (std::size_t r = 0; r < in.strides.size(); ++r) {
     const StrideRef& ref = in.strides[r];
@@ -202,6 +237,7 @@ std::vector<Stride> strideParameters(const StrideInput& in, const SubjectInfo& s
       if (std::abs(res) > 3.0 * in.lengths.residualScaleM && in.lengths.limbs.source == ValueSource::Estimated)
         st.quality |= kQualityPoorLengthFit;
     }
+    mixPendulum(st, pendulum.strideM[r], pendulum.ratio, sp);
     if (in.lengths.provisional()) st.quality |= kQualityProvisionalLengths;
     // Gait initiation and termination: the first and last stride of each walking stretch.
     if (ref.j == 1 || S.stances[ref.j].fromStanding) st.quality |= kQualityGaitStartStop;

@@ -303,7 +303,11 @@ void spatialFields(Table& t) {
       .number(GT_MEMBER(populationHipWidthM), "m", "hip joint centre distance unless entered")
       .number(GT_MEMBER(ankleHeightM), "m", "ankle joint centre above the ground")
       .number(GT_MEMBER(driftFlagMs), "m/s", "a stride's drift correction above this flags it (at least)")
-      .number(GT_MEMBER(driftFlagMads), "1", "... or above its leg's median plus this many robust SDs");
+      .number(GT_MEMBER(driftFlagMads), "1", "... or above its leg's median plus this many robust SDs")
+      .number(GT_MEMBER(pendulumStrideWeight), "1",
+              "weight of the walk-scaled double pendulum in a straight stride's length; 0: the integration alone")
+      .number(GT_MEMBER(pendulumRatioMin), "1", "the pendulum is used only if the walk's stride ratio is above this")
+      .number(GT_MEMBER(pendulumRatioMax), "1", "... and below this");
 }
 
 void boutsFields(Table& t) {

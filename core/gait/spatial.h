@@ -72,6 +72,19 @@ struct SpatialParams {
   // driftFlagMads robust sd) of its leg's strides: outliers against the recording's own level.
   double driftFlagMs = 0.3;
   double driftFlagMads = 3.5;
+  // A straight stride's length as this weight's mix of the shank's integration and the double
+  // pendulum (thigh and shank from the hips, Eq. 16's coefficients at the two double supports,
+  // without the feet's roll) scaled to the walk: times the median ratio of the walk's
+  // integrated strides to their pendulum strides. The pendulum's stride-to-stride shape comes
+  // from the segment angles, which scatter less than one stride's integration; its scale, the
+  // feet's roll included, from all the walk's integrations. Turning strides keep the
+  // integration (the sagittal pendulum does not see a turn). 0: the integration alone, as before.
+  double pendulumStrideWeight = 0.0;
+  // The pendulum is used only where that ratio is within this range: the feet's roll makes a
+  // stride 4-13 % longer than the pendulum's on the real walks whose segment geometry holds,
+  // 2.2-2.6 times on walks with swapped sensors or a failed alignment.
+  double pendulumRatioMin = 0.8;
+  double pendulumRatioMax = 1.5;
 };
 
 // One stance of one foot, in fractional frame positions, with the mid-stance window whose
