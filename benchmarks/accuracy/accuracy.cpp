@@ -8,8 +8,10 @@
 // length against a foot-IMU reference (issue 10; real_spatial.h).
 //
 //   accuracy [--quick] [--scenario NAME] [--ablation] [--real DIR]... [--no-real] [--real-only]
+//            [--real-variants] [--real-lever-arm] [--real-stride-methods]
 #include "benchmarks/accuracy/compare.h"
 #include "benchmarks/accuracy/real_spatial.h"
+#include "benchmarks/accuracy/stride_methods.h"
 #include "core/gait/params.h"
 #include "core/gait/pipeline.h"
 #include "core/io/errors.h"
@@ -697,19 +699,26 @@ void runRealSpatial(const std::vector<std::filesystem::path>& dirs) {
   eval::printRealSpatial(walks, gBase, std::cout);
 }
 
+// Issue 10 item 4: the literature's stride-length estimators beside ours (stride_methods.h).
+void runRealStrideMethods(const std::vector<std::filesystem::path>& dirs) {
+  const std::vector<eval::RealSpatialWalk> walks = eval::loadRealSpatialWalks(dirs, std::cout);
+  eval::printStrideMethods(walks, gBase, std::cout);
+}
+
 int usage(const std::string& message) {
-  std::cerr
-      << "accuracy: " << message
-      << "\nusage: accuracy [--quick] [--scenario NAME] [--ablation] [--real DIR]... [--no-real] [--real-only]\n "
-         "      [--real-variants] [--real-lever-arm]\n       [--spatial KEY=VALUE]... (a SpatialParams member such as "
-         "leverArmRidge, or any parameter: gaittracker-cli params)\n";
+  std::cerr << "accuracy: " << message
+            << "\nusage: accuracy [--quick] [--scenario NAME] [--ablation] [--real DIR]... [--no-real] [--real-only]\n "
+               "      [--real-variants] [--real-lever-arm] [--real-stride-methods]\n       [--spatial KEY=VALUE]... (a "
+               "SpatialParams member such as "
+               "leverArmRidge, or any parameter: gaittracker-cli params)\n";
   return 2;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, ablation = false, noReal = false, realOnly = false, realVariants = false, realLeverArm = false;
+  bool quick = false, ablation = false, noReal = false, realOnly = false, realVariants = false, realLeverArm = false,
+       realStrideMethods = false;
   std::string only;
   std::vector<std::filesystem::path> realDirs;
   for (int i = 1; i < argc; ++i) {
@@ -724,6 +733,8 @@ int main(int argc, char** argv) {
       realOnly = true;
     } else if (a == "--real-lever-arm") {
       realLeverArm = true;
+    } else if (a == "--real-stride-methods") {
+      realStrideMethods = true;
     } else if (a == "--real-variants") {
       realVariants = true;
     } else if (a == "--scenario" && i + 1 < argc) {
@@ -742,6 +753,10 @@ int main(int argc, char** argv) {
   }
   if (realLeverArm) {
     runRealLeverArm(realDirs);
+    return 0;
+  }
+  if (realStrideMethods) {
+    runRealStrideMethods(realDirs);
     return 0;
   }
   if (realVariants) {
