@@ -161,6 +161,13 @@ Held leaveOneSubjectOut(const Method& m, const std::vector<Row>& rows, const std
   for (std::size_t i = 0; i < rows.size(); ++i)
     h.errPct[i] = errPct(m.candidates[chosen[subjectOf[i]]].estM[i], rows[i].refM);
   h.chosenOnAll = nc == 1 ? "-" : m.candidates[best(ns).first].label;
+  if (nc > 1) {
+    std::map<std::size_t, int> folds;
+    for (std::size_t c : chosen) ++folds[c];
+    h.chosenOnAll += " (folds:";
+    for (const auto& [c, k] : folds) h.chosenOnAll += " " + m.candidates[c].label + " x" + std::to_string(k);
+    h.chosenOnAll += ")";
+  }
   return h;
 }
 
@@ -336,7 +343,7 @@ std::vector<Method> methodsOf(const std::vector<Row>& rows, const std::vector<Va
 void printTable(const std::vector<Method>& methods, const std::vector<Row>& rows,
                 const std::vector<RealSpatialWalk>& walks, std::ostream& out) {
   const std::vector<std::string> groups = groupsOf(walks);
-  out << "\n| method | chosen on all | training (%, subject mean) | held out (%, subject mean) |";
+  out << "\n| method | chosen on all (the folds' choices) | training (%, subject mean) | held out (%, subject mean) |";
   for (const std::string& g : groups) {
     std::size_t n = 0;
     for (const Row& r : rows) n += inGroup(walks[r.walk], g) ? 1 : 0;

@@ -79,7 +79,10 @@ struct SpatialParams {
   // from the segment angles, which scatter less than one stride's integration; its scale, the
   // feet's roll included, from all the walk's integrations. Turning strides keep the
   // integration (the sagittal pendulum does not see a turn). 0: the integration alone, as before.
-  double pendulumStrideWeight = 0.0;
+  // 0.7 chosen leaving one subject out over the 17 real subjects among 0-1 (accuracy
+  // --real-stride-methods): held-out stride error 6.5 % against 7.5 % (subject mean), 6.1 %
+  // against 6.7 % per stride, no group worse (docs/accuracy.md).
+  double pendulumStrideWeight = 0.7;
   // The pendulum is used only where that ratio is within this range: the feet's roll makes a
   // stride 4-13 % longer than the pendulum's on the real walks whose segment geometry holds,
   // 2.2-2.6 times on walks with swapped sensors or a failed alignment.

@@ -417,6 +417,41 @@ private slots:
     QVERIFY(!r.estimate.strides.empty());
     QVERIFY(flagged * 10 <= static_cast<long>(r.estimate.strides.size()));
   }
+
+  // spatial.pendulum_stride_weight mixes the walk-scaled thigh-shank pendulum into straight
+  // strides only: a turning stride keeps its integration, and so does every stride of a walk
+  // whose integrated strides and pendulum disagree beyond the ratio range.
+  void pendulumStrideWeight_mixesStraightStridesOnly() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-corridor"), 3);
+    PipelineParams off, on, outOfRange;
+    off.spatial.pendulumStrideWeight = 0.0;
+    on.spatial.pendulumStrideWeight = 1.0;
+    outOfRange.spatial.pendulumStrideWeight = 1.0;
+    outOfRange.spatial.pendulumRatioMax = 0.5; // the feet's roll makes strides longer, never half
+    const AnalysisResult a = analyze(s.recording, off), b = analyze(s.recording, on),
+                         c = analyze(s.recording, outOfRange);
+    QCOMPARE(b.strides.size(), a.strides.size());
+    QCOMPARE(c.strides.size(), a.strides.size());
+    int turns = 0, straight = 0, changed = 0;
+    for (std::size_t i = 0; i < a.strides.size(); ++i) {
+      QCOMPARE(c.strides[i].strideLengthM, a.strides[i].strideLengthM);
+      if (a.strides[i].quality & kQualityTurn) {
+        ++turns;
+        QCOMPARE(b.strides[i].strideLengthM, a.strides[i].strideLengthM);
+      } else {
+        ++straight;
+        changed += b.strides[i].strideLengthM != a.strides[i].strideLengthM ? 1 : 0;
+      }
+    }
+    QVERIFY(turns > 0);
+    // Every straight stride has the other foot's strike inside it but the bouts' last ones.
+    QVERIFY(changed * 10 >= straight * 9);
+    // And it helps: per matched stride 6.6 % with the pendulum, 7.7 % without on this walk.
+    const double errOff = eval::mean(eval::compare(s.truth, a).strideLengthErrorPct);
+    const double errOn = eval::mean(eval::compare(s.truth, b).strideLengthErrorPct);
+    qInfo("stride error: %.2f %% integration alone, %.2f %% with the pendulum", errOff, errOn);
+    QVERIFY(errOn < errOff);
+  }
 };
 
 QTEST_MAIN(TestPipeline)
