@@ -194,9 +194,11 @@ bool inGroup(const RealSpatialWalk& w, const std::string& g) {
 
 // The strides of every walk under the default and the variants, with the pendulum's geometry.
 std::vector<Row> collectRows(const std::vector<RealSpatialWalk>& walks, const PipelineParams& base,
-                             const std::vector<Variant>& variants, std::vector<double>& legM) {
+                             const std::vector<Variant>& variants, std::vector<double>& legM,
+                             std::vector<std::vector<double>>& variantLegM) {
   std::vector<Row> rows;
   legM.assign(walks.size(), kNaN);
+  variantLegM.assign(variants.size(), std::vector<double>(walks.size(), kNaN));
   for (std::size_t w = 0; w < walks.size(); ++w) {
     AnalysisResult est;
     try {
@@ -206,9 +208,12 @@ std::vector<Row> collectRows(const std::vector<RealSpatialWalk>& walks, const Pi
     }
     legM[w] = est.limbs.thighM + est.limbs.shankM;
     std::vector<AnalysisResult> other;
-    for (const Variant& v : variants) {
+    for (std::size_t v = 0; v < variants.size(); ++v) {
       try {
-        other.push_back(analyze(walks[w].recording, v.params));
+        other.push_back(analyze(walks[w].recording, variants[v].params));
+        // Only a leg length estimated from this walk says anything about the variant.
+        if (other.back().limbs.source == ValueSource::Estimated)
+          variantLegM[v][w] = other.back().limbs.thighM + other.back().limbs.shankM;
       } catch (...) {
         other.emplace_back();
       }
@@ -437,7 +442,8 @@ void printStrideMethods(const std::vector<RealSpatialWalk>& walks, const Pipelin
     variants.push_back({"weight " + fmt(l / 10.0, 1), p});
   }
   std::vector<double> legM;
-  const std::vector<Row> rows = collectRows(walks, integration, variants, legM);
+  std::vector<std::vector<double>> variantLegM;
+  const std::vector<Row> rows = collectRows(walks, integration, variants, legM, variantLegM);
   out << "\n### Stride-length estimators against the foot reference, leaving one subject out\n\n"
       << rows.size()
       << " strides that every method measured (reference >= 0.2 m). Each cell: held-out mean abs error / "
@@ -446,6 +452,28 @@ void printStrideMethods(const std::vector<RealSpatialWalk>& walks, const Pipelin
   printTable(methodsOf(rows, variants), rows, walks, out);
   out << "\n### Leg length: ours against what the double pendulum implies\n";
   printLegLengths(rows, walks, legM, out);
+  // The lever arm and the ankle model move the Eq. 16 lengths: the feet's roll in the rows'
+  // known term is the integrated ankle's motion around the double supports.
+  out << "\nThigh + shank (m, median over the walks whose lengths were estimated, not population) under each "
+         "shank integration:\n\n| integration |";
+  const std::vector<std::string> groups = groupsOf(walks);
+  for (const std::string& g : groups) out << " " << g << " |";
+  out << " stride err mean abs, all (%) |\n|---|";
+  for (std::size_t i = 0; i <= groups.size(); ++i) out << "---|";
+  out << "\n";
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    if (variants[v].name.rfind("weight", 0) == 0) continue; // the stride mix does not touch the lengths
+    std::vector<double> err;
+    for (const Row& r : rows) err.push_back(errPct(r.variantM[v], r.refM));
+    out << "| " << variants[v].name << " |";
+    for (const std::string& g : groups) {
+      std::vector<double> l;
+      for (std::size_t w = 0; w < walks.size(); ++w)
+        if (inGroup(walks[w], g) && std::isfinite(variantLegM[v][w])) l.push_back(variantLegM[v][w]);
+      out << " " << fmt(median(l), 3) << " (" << l.size() << ") |";
+    }
+    out << " " << fmt(meanAbsOf(err)) << " |\n";
+  }
 }
 
 } // namespace gt::eval
