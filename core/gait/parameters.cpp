@@ -79,10 +79,13 @@ PendulumScale pendulumScale(const StrideInput& in) {
   std::vector<double> ratios;
   const LimbLengths& limbs = in.lengths.limbs;
   for (std::size_t r = 0; r < in.strides.size(); ++r) {
-    const auto& coef = in.equations.pendulumOf[r];
-    const StanceToStance& integ = in.legs[in.strides[r].side].integrations[in.strides[r].j];
-    const double p = coef ? limbs.thighM * coef->thighCoef + limbs.shankM * coef->shankCoef : kNaN;
+    // Equations built without the pendulum's coefficients (pendulumOf shorter) have none.
+    const bool has = r < in.equations.pendulumOf.size() && in.equations.pendulumOf[r].has_value();
+    const double p = has ? limbs.thighM * in.equations.pendulumOf[r]->thighCoef +
+                               limbs.shankM * in.equations.pendulumOf[r]->shankCoef
+                         : kNaN;
     out.strideM.push_back(p);
+    const StanceToStance& integ = in.legs[in.strides[r].side].integrations[in.strides[r].j];
     if (p > 0.05 && integ.valid) ratios.push_back(horizontal(integ.endFlatM - integ.startFlatM).norm() / p);
   }
   if (!ratios.empty()) out.ratio = median(ratios);
