@@ -32,6 +32,7 @@ enum Column {
   kWidth,
   kKneeRom,
   kSpeed,
+  kEventConfidence,
   kQuality,
   kColumns
 };
@@ -44,6 +45,7 @@ std::uint32_t flagsOfColumn(int column) {
   case kStep: return kQualityNegativeStep;
   case kKneeRom: return kQualityKneeRange;
   case kSpeed: return kQualitySpeedRange;
+  case kEventConfidence: return kQualityWeakEvent;
   default: return 0;
   }
 }
@@ -64,7 +66,12 @@ int StrideTableModel::rowCount(const QModelIndex& parent) const {
 int StrideTableModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : kColumns; }
 
 QVariant StrideTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  if (orientation != Qt::Horizontal) return {};
+  if (role == Qt::ToolTipRole && section == kEventConfidence)
+    return tr("Event confidence, 0 to 1: how clearly the stride's foot strikes show on the shank (the "
+              "lower of its two). Red: weak, its start or end and its times are less certain. Hover a "
+              "cell for its toe off's.");
+  if (role != Qt::DisplayRole) return {};
   switch (section) {
   case kNumber: return tr("#");
   case kSide: return tr("Side");
@@ -78,6 +85,7 @@ QVariant StrideTableModel::headerData(int section, Qt::Orientation orientation, 
   case kWidth: return tr("Width (m)");
   case kKneeRom: return tr("Knee ROM (deg)");
   case kSpeed: return tr("Speed (m/s)");
+  case kEventConfidence: return tr("Events");
   case kQuality: return tr("Quality");
   }
   return {};
@@ -92,6 +100,15 @@ QVariant StrideTableModel::data(const QModelIndex& index, int role) const {
     return c;
   }
   if (role == Qt::ForegroundRole && index.column() == kSide) return sideColour(s.side).darker(130);
+  if (role == Qt::ToolTipRole && index.column() == kEventConfidence) {
+    // The toe off only splits stance from swing, and its rating runs low on many clean walks:
+    // shown here, not judged.
+    QString tip = tr("Foot strikes: %1 (the lower of the two)\nToe off: %2")
+                      .arg(number(s.footStrikeConfidence, 2), number(s.toeOffConfidence, 2));
+    if (s.quality & kQualityWeakEvent)
+      tip += QLatin1Char('\n') + qualityDescriptions(kQualityWeakEvent).join(QLatin1Char('\n'));
+    return tip;
+  }
   // The value a plausibility check doubts, marked where it stands (its reason is in Quality).
   if ((role == Qt::ForegroundRole || role == Qt::ToolTipRole) && index.column() != kQuality) {
     const std::uint32_t own = flagsOfColumn(index.column()) & s.quality;
@@ -122,6 +139,7 @@ QVariant StrideTableModel::data(const QModelIndex& index, int role) const {
   case kWidth: return number(s.stepWidthM, 2);
   case kKneeRom: return number(s.kneeRomDeg, 0);
   case kSpeed: return number(s.speedMS, 2);
+  case kEventConfidence: return number(s.footStrikeConfidence, 2);
   case kQuality: {
     QString text = qualitySummary(s.quality);
     if (excludedFromMeans(s.quality)) text = tr("not in means: %1").arg(text);

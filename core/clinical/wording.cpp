@@ -41,6 +41,31 @@ std::string_view qualityFlagWords(std::uint32_t flag) {
   }
 }
 
+namespace {
+
+// Which strides rest on a weak foot strike, numbered as the stride table numbers them, with the
+// lower of their foot strikes' confidence: the reader can find them and see how weak.
+std::string weakEventList(const AnalysisResult& r) {
+  constexpr std::size_t kListed = 8; // more would bury the other lines
+  std::string list;
+  std::size_t shown = 0, more = 0;
+  for (std::size_t i = 0; i < r.strides.size(); ++i) {
+    const Stride& s = r.strides[i];
+    if (!(s.quality & kQualityWeakEvent)) continue;
+    if (shown == kListed) {
+      ++more;
+      continue;
+    }
+    list += (shown == 0 ? ": #" : ", #") + std::to_string(i + 1) + " " + std::string(sideName(s.side)) + " at " +
+            fixed(s.startS, 2) + " s (foot strike confidence " + fixed(s.footStrikeConfidence, 2) + ")";
+    ++shown;
+  }
+  if (more > 0) list += " and " + std::to_string(more) + " more";
+  return list;
+}
+
+} // namespace
+
 std::vector<std::string> qualitySummary(const AnalysisResult& r) {
   std::vector<std::string> lines;
   // The walk's own flags first: they say the walk's figures are not trusted, and why.
@@ -50,8 +75,10 @@ std::vector<std::string> qualitySummary(const AnalysisResult& r) {
     std::size_t n = 0;
     for (const Stride& s : r.strides) n += (s.quality & bit) ? 1 : 0;
     if (n == 0) continue;
-    lines.push_back(std::to_string(n) + " of " + total + (r.strides.size() == 1 ? " stride " : " strides ") +
-                    std::string(qualityFlagWords(bit)) + ".");
+    std::string line = std::to_string(n) + " of " + total + (r.strides.size() == 1 ? " stride " : " strides ") +
+                       std::string(qualityFlagWords(bit));
+    if (bit == kQualityWeakEvent) line += weakEventList(r);
+    lines.push_back(line + ".");
   }
   return lines;
 }

@@ -211,7 +211,7 @@ void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>
   const std::vector<Turn> turns = detectTurns(headingRad_, timeS_, rate, p_.alignment);
   const SensorFaults noFaults; // found offline only: saturation needs the whole recording's range
   st.strides = strideParameters(
-      StrideInput{st.legs, footprints, st.refs, eq, lengths, sig.angles, timeS_, turns, gapBefore_, noFaults, rate},
+      StrideInput{st.legs, footprints, st.refs, eq, lengths, sig.angles, timeS_, turns, gapBefore_, noFaults, ev, rate},
       p_.subject, sp);
   for (std::size_t r = 0; r < eq.rowOf.size(); ++r)
     if (eq.rowOf[r]) rows_.push_back(eq.rows[*eq.rowOf[r]]);

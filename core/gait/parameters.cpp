@@ -43,6 +43,24 @@ void setTiming(Stride& st, const Stance& a, const Stance& b, const std::vector<S
   st.doubleSupportS = both / rate;
 }
 
+// The confidence of the event at `pos`. The stances carry the events' positions as found
+// (strides.cpp), so each is looked up exactly; a stance edge that is no event (the standing
+// period, a last stance closed at the recording's end) is not rated.
+double confidenceAt(const std::vector<double>& positions, const std::vector<double>& confidence, double pos) {
+  const auto it = std::lower_bound(positions.begin(), positions.end(), pos);
+  if (it == positions.end() || *it != pos) return kNaN;
+  const auto i = static_cast<std::size_t>(it - positions.begin());
+  return i < confidence.size() ? confidence[i] : kNaN;
+}
+
+// The stride's foot strikes' lower confidence (one not rated leaves the other) and its toe off's.
+void setEventConfidence(Stride& st, const SideEventPositions& ev, const Stance& a, const Stance& b) {
+  const double start = confidenceAt(ev.footStrike, ev.footStrikeConfidence, a.footStrikePos);
+  const double end = confidenceAt(ev.footStrike, ev.footStrikeConfidence, b.footStrikePos);
+  st.footStrikeConfidence = std::isnan(start) ? end : (std::isnan(end) ? start : std::min(start, end));
+  st.toeOffConfidence = confidenceAt(ev.toeOff, ev.toeOffConfidence, a.toeOffPos);
+}
+
 // Stride length from the integration, step length and width from the footprints.
 void setSpatial(Stride& st, const StrideRef& ref, const StanceToStance& integ,
                 const PerSide<std::vector<Eigen::Vector3d>>& footprints, double driftLimitMs) {
@@ -193,6 +211,7 @@ std::vector<Stride> strideParameters(const StrideInput& in, const SubjectInfo& s
     Stride st;
     st.side = ref.side;
     setTiming(st, a, b, in.legs[otherSide(ref.side)].stances, in.timeS, in.rateHz);
+    setEventConfidence(st, in.events[ref.side], a, b);
     setSpatial(st, ref, S.integrations[ref.j], in.footprints, driftLimitMs[ref.side]);
     const StrideFrames f = framesOf(a, b, n);
     setKnee(st, in.angles.kneeFlexionRad[ref.side], a, f, n, standingKnee);

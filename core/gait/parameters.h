@@ -30,6 +30,7 @@ struct StrideInput {
   const std::vector<Turn>& turns;
   const std::vector<bool>& gapBefore; // samples missing just before the frame
   const SensorFaults& faults;
+  const PerSide<SideEventPositions>& events; // the legs' events the stances came from: their confidences
   double rateHz = 100.0;
 };
 

@@ -220,7 +220,7 @@ void gaitStages(const Context& c, const Tracked& tr, const PerSide<std::optional
       placeFootprints(legs, angles, f.walkingHeadingRad(), c.o.standEnd, body, sp);
   result.footprints = footprintsInTimeOrder(stancesOf(legs), footprints, f.timeS(), f.walkingHeadingRad());
   result.strides = strideParameters(StrideInput{legs, footprints, refs, equations, lengths, angles, f.timeS(),
-                                                result.turns, c.o.gapBefore, *c.faults, rate},
+                                                result.turns, c.o.gapBefore, *c.faults, ev, rate},
                                     params.subject, sp);
   const bool kneeEntered = std::isfinite(params.subject.standingKneeFlexionDeg);
   const double standingKneeRad = kneeEntered ? params.subject.standingKneeFlexionDeg / kDegPerRad : 0.0;

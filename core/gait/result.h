@@ -81,6 +81,11 @@ struct Stride {
   double kneePeakSwingDeg = kNaN;
   double speedMS = kNaN;
   double headingDeg = kNaN; // walking direction, counter-clockwise from +Y seen from above
+  // The confidence (GaitEvent::confidence, 0..1) of the stride's own events: the lower of its two
+  // foot strikes, which bound it, and its toe off, which splits stance from swing. NaN when not
+  // rated (the paper's rules, the simulator's truth, a stance edge that is no event).
+  double footStrikeConfidence = kNaN;
+  double toeOffConfidence = kNaN;
   std::uint32_t quality = 0;
 };
 

@@ -181,6 +181,15 @@ public:
     }
     fail(v, quoted(key) + " must be \"estimated\", \"entered\", \"population\" or \"provisional\"");
   }
+  // A confidence, 0..1 or null (not rated). Files written before it existed lack the key: then
+  // not rated either.
+  double confidence(const json::Value& parent, std::string_view key) const {
+    if (!has(parent, key)) return gt::kNaN;
+    const double c = number(parent, key);
+    if (std::isfinite(c) && (c < 0.0 || c > 1.0))
+      fail(member(parent, key), "'" + std::string(key) + "' must be from 0 to 1");
+    return c;
+  }
   bool has(const json::Value& object, std::string_view key) const {
     return std::any_of(object.members.begin(), object.members.end(),
                        [&](const json::Member& m) { return m.key == key; });
@@ -304,6 +313,11 @@ void writeAnalysisJson(const gt::AnalysisResult& r, const Provenance& provenance
     w.key("side");
     w.value(gt::sideName(s.side));
     writeNumbers(w, s, kStrideNumbers);
+    // null when not rated
+    w.key("foot_strike_confidence");
+    w.value(s.footStrikeConfidence);
+    w.key("toe_off_confidence");
+    w.value(s.toeOffConfidence);
     w.key("quality");
     w.beginArray();
     for (std::string_view flag : gt::qualityFlagNames(s.quality)) w.value(flag);
@@ -424,14 +438,7 @@ gt::AnalysisResult parseAnalysisJson(std::string_view text, std::string_view nam
       in.fail(type, "'type' must be \"toe_off\" or \"foot_strike\"");
     }
     e.timeS = in.number(item, "time_s");
-    // Files written before the confidence existed lack it: the event is then not rated.
-    const bool rated = std::any_of(item.members.begin(), item.members.end(),
-                                   [](const json::Member& m) { return m.key == "confidence"; });
-    if (rated) {
-      e.confidence = in.number(item, "confidence");
-      if (std::isfinite(e.confidence) && (e.confidence < 0.0 || e.confidence > 1.0))
-        in.fail(in.member(item, "confidence"), "'confidence' must be from 0 to 1");
-    }
+    e.confidence = in.confidence(item, "confidence");
     r.events.push_back(e);
   }
 
@@ -439,6 +446,8 @@ gt::AnalysisResult parseAnalysisJson(std::string_view text, std::string_view nam
     gt::Stride s;
     s.side = in.side(in.element(item, "strides"));
     in.numbers(item, s, kStrideNumbers);
+    s.footStrikeConfidence = in.confidence(item, "foot_strike_confidence");
+    s.toeOffConfidence = in.confidence(item, "toe_off_confidence");
     for (const json::Value& flag : in.array(item, "quality")) {
       const std::uint32_t bit = flag.type == json::Value::Type::String ? gt::qualityFlagFromName(flag.text) : 0u;
       if (bit == 0) in.fail(flag, "unknown quality flag (see docs/formats.md)");

@@ -206,7 +206,7 @@ private slots:
     QVERIFY(estimateLimbLengths(few, SubjectInfo{}, false, sp).warnings.empty());
   }
 
-  void strideParameters_timingAndBoutFlags() {
+  void strideParameters_timingBoutFlagsAndEventConfidence() {
     // Left strikes every 1.00 s from 2 s, then one stride of 1.40 s; right half a cycle later.
     const std::size_t n = 1200;
     PerSide<LegTrack> legs;
@@ -233,8 +233,15 @@ private slots:
     const std::vector<Turn> turns;
     const std::vector<bool> gapBefore(n, false);
     const SensorFaults faults;
+    // The left leg's events as the detector rated them: the strike at 4.00 s weak (a damaged
+    // swing before it), the toe off at 3.60 s doubtful; the right leg's not rated.
+    PerSide<SideEventPositions> events;
+    events.left().footStrike = {200.0, 300.0, 400.0, 500.0, 600.0, 740.0};
+    events.left().footStrikeConfidence = {1.0, 0.9, 0.15, 1.0, 1.0, 1.0};
+    events.left().toeOff = {260.0, 360.0, 460.0, 560.0, 660.0, 800.0};
+    events.left().toeOffConfidence = {1.0, 0.4, 1.0, 1.0, 1.0, 1.0};
     const std::vector<Stride> strides = strideParameters(
-        StrideInput{legs, footprints, refs, equations, lengths, angles, t, turns, gapBefore, faults, kRate},
+        StrideInput{legs, footprints, refs, equations, lengths, angles, t, turns, gapBefore, faults, events, kRate},
         SubjectInfo{}, SpatialParams{});
     std::vector<const Stride*> left;
     for (const Stride& s : strides) {
@@ -263,6 +270,17 @@ private slots:
     QVERIFY(slow.quality & kQualityIrregularTiming);
     QVERIFY(slow.quality & kQualityGaitStartStop);
     QVERIFY((slow.quality & kQualityProvisionalLengths) == 0);
+    // Each stride carries its own events' confidence: the lower of its two strikes, its toe off's.
+    QCOMPARE(left[0]->footStrikeConfidence, 0.9); // 2.00 (1.0) and 3.00 (0.9)
+    QCOMPARE(left[0]->toeOffConfidence, 1.0);     // 2.60
+    QCOMPARE(second.footStrikeConfidence, 0.15);  // ends on the weak strike
+    QCOMPARE(second.toeOffConfidence, 0.4);
+    QCOMPARE(left[2]->footStrikeConfidence, 0.15); // starts on it
+    QCOMPARE(left[2]->toeOffConfidence, 1.0);
+    QCOMPARE(left[3]->footStrikeConfidence, 1.0);
+    for (const Stride& s : strides) {
+      if (s.side == Side::Right) QVERIFY(std::isnan(s.footStrikeConfidence) && std::isnan(s.toeOffConfidence));
+    }
   }
 
   void summariseGait_distanceSpeedCadence() {

@@ -80,6 +80,8 @@ gt::AnalysisResult fullResult() {
     int i = 0;
     for (double* f : fields) *f = (i++ + k) % 5 == 4 ? gt::kNaN : awkward(10 * k + i);
     s.quality = k == 0 ? 0u : k == 1 ? gt::kAllQualityFlags : (gt::kQualityTurn | gt::kQualityGaitStartStop);
+    s.footStrikeConfidence = k == 0 ? 1.0 / 7.0 : k == 1 ? 0.0 : gt::kNaN; // rated, zero, not rated
+    s.toeOffConfidence = k == 2 ? 0.5 : gt::kNaN;
     r.strides.push_back(s);
   }
   int i = 0;
@@ -218,6 +220,8 @@ private slots:
       CHECK_SAME(y.kneePeakSwingDeg, x.kneePeakSwingDeg);
       CHECK_SAME(y.speedMS, x.speedMS);
       CHECK_SAME(y.headingDeg, x.headingDeg);
+      CHECK_SAME(y.footStrikeConfidence, x.footStrikeConfidence);
+      CHECK_SAME(y.toeOffConfidence, x.toeOffConfidence);
       QCOMPARE(y.quality, x.quality);
     }
     for (std::size_t s = 0; s < 2; ++s) {
@@ -373,6 +377,33 @@ private slots:
     const gt::io::ParseError e = parseError(bad);
     QVERIFY2(e.message.find("'confidence' must be from 0 to 1") != std::string::npos, e.what());
     QCOMPARE(e.line, where(bad, "1.5").first);
+  }
+  // strides[]' foot_strike_confidence and toe_off_confidence likewise: absent in older files
+  // (not rated), checked to 0..1.
+  void strideEventConfidence_isOptionalAndChecked() {
+    const std::string text = written(fullResult());
+    const std::string seventh = "\"foot_strike_confidence\": 0.14285714285714285";
+    QVERIFY2(text.find(seventh) != std::string::npos, "the stride's confidence is written with every digit");
+    std::string old = text;
+    for (const char* key : {"\"foot_strike_confidence\"", "\"toe_off_confidence\""}) {
+      for (std::size_t at = old.find(key); at != std::string::npos; at = old.find(key)) {
+        const std::size_t comma = old.rfind(',', at), end = old.find_first_of(",}", at);
+        old.erase(comma, end - comma); // the key, its value and the comma before it
+      }
+    }
+    const gt::AnalysisResult b = gt::io::parseAnalysisJson(old, "old.json", nullptr);
+    QCOMPARE(b.strides.size(), std::size_t(3));
+    for (const gt::Stride& s : b.strides) QVERIFY(std::isnan(s.footStrikeConfidence) && std::isnan(s.toeOffConfidence));
+    std::string bad = text;
+    bad.replace(bad.find(seventh), seventh.size(), "\"foot_strike_confidence\": -0.5");
+    const gt::io::ParseError e = parseError(bad);
+    QVERIFY2(e.message.find("'foot_strike_confidence' must be from 0 to 1") != std::string::npos, e.what());
+    QCOMPARE(e.line, where(bad, "\"foot_strike_confidence\": -0.5").first);
+    std::string badToeOff = text;
+    const std::string half = "\"toe_off_confidence\": 0.5";
+    QVERIFY(badToeOff.find(half) != std::string::npos);
+    badToeOff.replace(badToeOff.find(half), half.size(), "\"toe_off_confidence\": 2");
+    QVERIFY(parseError(badToeOff).message.find("'toe_off_confidence' must be from 0 to 1") != std::string::npos);
   }
   // Bouts' calibration and end (issues 14, 15): a file written before them holds bare intervals
   // and no distance_not_measured, and reads with the intervals alone; a wrong end is refused.

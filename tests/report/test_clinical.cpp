@@ -174,6 +174,26 @@ private slots:
     QCOMPARE(lines[0].substr(0, 28), std::string("2 of 5 strides were in a tur"));
     QCOMPARE(lines[1].substr(0, 36), std::string("1 of 5 strides had samples missing f"));
   }
+
+  // The strides on a weak foot strike are named as the stride table numbers them, with their
+  // event confidence, so the reader can find them and see how weak they are.
+  void qualitySummary_namesTheWeakEventStrides() {
+    gt::AnalysisResult r;
+    r.strides.resize(4);
+    for (std::size_t i = 0; i < r.strides.size(); ++i) {
+      r.strides[i].side = i % 2 ? gt::Side::Right : gt::Side::Left;
+      r.strides[i].startS = 10.0 + static_cast<double>(i);
+      r.strides[i].footStrikeConfidence = 0.9;
+    }
+    r.strides[2].quality = gt::kQualityWeakEvent;
+    r.strides[2].footStrikeConfidence = 0.07;
+    r.strides[2].toeOffConfidence = 0.5;
+    const auto lines = qualitySummary(r);
+    QCOMPARE(lines.size(), std::size_t(1));
+    QVERIFY2(lines[0].find("1 of 4 strides had a foot strike with a weak signature") == 0, lines[0].c_str());
+    QVERIFY2(lines[0].find("#3 left at 12.00 s (foot strike confidence 0.07)") != std::string::npos, lines[0].c_str());
+    QVERIFY2(lines[0].find("0.90") == std::string::npos, lines[0].c_str());
+  }
 };
 
 QTEST_GUILESS_MAIN(TestClinical)

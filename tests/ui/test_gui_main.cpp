@@ -31,6 +31,9 @@
 #include <QTemporaryDir>
 #include <QValueAxis>
 
+#include <algorithm>
+#include <cmath>
+
 #include <sys/stat.h>
 
 using namespace gt;
@@ -79,6 +82,34 @@ void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton butto
                Qt::KeyboardModifiers mods = Qt::NoModifier) {
   QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, mods);
   QApplication::sendEvent(w, &e);
+}
+
+// The demo with its left shank's angular rate halved over one swing (tapered over 50 ms each
+// side): a damaged swing, as a slipping strap or a shuffled step gives. Empty on failure.
+bool writeWithDamagedSwing(const QString& from, const QString& to, double fromS, double toS) {
+  QFile in(from);
+  if (!in.open(QIODevice::ReadOnly)) return false;
+  QStringList lines = QString::fromUtf8(in.readAll()).split(QLatin1Char('\n'));
+  qsizetype header = 0;
+  while (header < lines.size() && !lines[header].startsWith(QStringLiteral("time_s,"))) ++header;
+  if (header == lines.size()) return false;
+  const QStringList names = lines[header].split(QLatin1Char(','));
+  QList<qsizetype> gyr;
+  for (const char* axis : {"x", "y", "z"}) gyr << names.indexOf(QStringLiteral("left_shank_gyr_") + axis);
+  if (gyr.contains(-1)) return false;
+  constexpr double kRampS = 0.05, kFactor = 0.5;
+  for (qsizetype i = header + 1; i < lines.size(); ++i) {
+    QStringList f = lines[i].split(QLatin1Char(','));
+    if (f.size() != names.size()) continue;
+    const double t = f[0].toDouble();
+    const double edge = t < fromS ? (t - (fromS - kRampS)) / kRampS : (toS + kRampS - t) / kRampS;
+    const double w = t >= fromS && t <= toS ? 1.0 : 0.5 - 0.5 * std::cos(M_PI * std::clamp(edge, 0.0, 1.0));
+    if (w <= 0.0) continue;
+    for (qsizetype c : gyr) f[c] = QString::number(f[c].toDouble() * (1.0 - (1.0 - kFactor) * w), 'g', 8);
+    lines[i] = f.join(QLatin1Char(','));
+  }
+  QFile out(to);
+  return out.open(QIODevice::WriteOnly) && out.write(lines.join(QLatin1Char('\n')).toUtf8()) > 0;
 }
 
 } // namespace
@@ -494,6 +525,59 @@ private slots:
         w_->parameters()->table()->findItems(QStringLiteral("Walking speed"), Qt::MatchStartsWith);
     QCOMPARE(speed.size(), 1);
     QVERIFY(w_->parameters()->table()->item(speed[0]->row(), 1)->text().contains(QStringLiteral("not trusted")));
+  }
+
+  // Issue 11: a damaged swing (the left one from the toe off at 19.34 s to the strike at 19.80 s
+  // of the straight walk, half its rate) gives that strike a weak confidence. The two strides
+  // it bounds show it in the stride table's Events column, red; the clean strides of the walk's
+  // straight stretches keep a clear one; the report names the two with the value shown.
+  void damagedSwing_weakFootStrikeInTheStrideTableAndTheReport() {
+    constexpr double kStrikeS = 19.80;
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("damaged-swing.csv"));
+    QVERIFY(writeWithDamagedSwing(test::demoPath(), path, 19.30, 19.85));
+    QSignalSpy loaded(w_.get(), &MainWindow::sessionLoaded);
+    w_->openFile(path);
+    QVERIFY(loaded.wait(60000));
+    const QAbstractItemModel* table = w_->strides()->view()->model();
+    int column = -1;
+    for (int c = 0; c < table->columnCount(); ++c)
+      if (table->headerData(c, Qt::Horizontal).toString() == QStringLiteral("Events")) column = c;
+    QVERIFY2(column >= 0, "no Events column in the stride table");
+    const auto& strides = model_->result().strides;
+    QStringList weakShown;
+    int clear = 0, clean = 0;
+    for (int row = 0; row < table->rowCount(); ++row) {
+      const Stride& s = strides[static_cast<std::size_t>(row)];
+      const QModelIndex cell = table->index(row, column);
+      bool ok = false;
+      const double shown = QLocale().toDouble(cell.data().toString(), &ok);
+      const bool onIt =
+          s.side == Side::Left && (std::abs(s.startS - kStrikeS) < 0.1 || std::abs(s.endS - kStrikeS) < 0.1);
+      if (onIt) {
+        // Below the 0.2 of weak_event: the swing's amplitude is half its leg's typical one.
+        QVERIFY2(ok && shown < 0.2, qPrintable(cell.data().toString()));
+        QCOMPARE(cell.data(Qt::ForegroundRole).value<QColor>(), outOfRangeColour());
+        QVERIFY(cell.data(Qt::ToolTipRole).toString().contains(QStringLiteral("Toe off")));
+        weakShown << QStringLiteral("#%1 left at %2 s (foot strike confidence %3)")
+                         .arg(row + 1)
+                         .arg(s.startS, 0, 'f', 2)
+                         .arg(cell.data().toString());
+      } else if (s.quality == 0) {
+        ++clean;
+        if (ok && shown > 0.8) ++clear;
+      }
+    }
+    QCOMPARE(weakShown.size(), 2);
+    QVERIFY2(clean > 10 && clear == clean,
+             qPrintable(QStringLiteral("%1 of %2 clean strides clear").arg(clear).arg(clean)));
+    QTemporaryDir out;
+    const QString pdf = out.filePath(QStringLiteral("damaged-report.pdf"));
+    QSignalSpy done(w_->exporter(), &ExportRunner::finished);
+    QVERIFY(w_->exportTo(ExportFormat::ReportPdf, pdf));
+    QVERIFY(done.wait(60000));
+    const QString text = test::pdfText(pdf).simplified();
+    for (const QString& line : weakShown) QVERIFY2(text.contains(line), qPrintable(line));
   }
 
   void hemiplegicDemo_withTheAffectedSide() {
