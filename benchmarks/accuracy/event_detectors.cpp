@@ -8,7 +8,7 @@
 // (for ours: the toe-off rise fraction, the foot-strike window, the impact window, the timing
 // corrections), chosen leaving one subject out, with training and held-out errors.
 //
-//   event_detectors [--data DIR] [--no-sim] [--choose RULE] [--set NAME=VALUE]... [--dump WALK]
+//   event_detectors [--data DIR] [--no-sim] [--choose RULE] [--mean-correction] [--set NAME=VALUE]... [--dump WALK]
 //
 // --set tries an events parameter on the default (fs_search, to_search, rise, rise_abs, swing_fraction,
 // impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr); --dump prints
@@ -392,8 +392,10 @@ void printFootOffsets(const std::string& rule, const std::string& group, const s
 }
 
 int usage(const std::string& m) {
-  std::cerr << "event_detectors: " << m
-            << "\nusage: event_detectors [--data DIR] [--no-sim] [--choose RULE] [--set NAME=VALUE]... [--dump WALK]\n";
+  std::cerr
+      << "event_detectors: " << m
+      << "\nusage: event_detectors [--data DIR] [--no-sim] [--choose RULE] [--mean-correction] [--set NAME=VALUE]... "
+         "[--dump WALK]\n";
   return 2;
 }
 
@@ -405,6 +407,7 @@ int main(int argc, char** argv) {
   PipelineParams tried; // the default, with any --set applied
   std::string dump;     // a walk's name: its events, true and found by the default, side by side
   std::string choose = std::string(shankEventRuleName(EventParams{}.rule)); // the rule whose corrections are fitted
+  bool meanCorrection = false; // the foot-strike correction cancels the subjects' mean error, not their median
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--data" && i + 1 < argc) {
@@ -447,6 +450,8 @@ int main(int argc, char** argv) {
         return usage("unknown --set name " + key);
     } else if (a == "--dump" && i + 1 < argc) {
       dump = argv[++i];
+    } else if (a == "--mean-correction") {
+      meanCorrection = true;
     } else if (a == "--choose" && i + 1 < argc) {
       choose = argv[++i];
     } else {
@@ -650,6 +655,7 @@ int main(int argc, char** argv) {
   const auto corrections = [&](const Candidate& c, const std::string& leftOut) {
     std::array<double, 2> corr{};
     for (int k = 0; k < 2; ++k) {
+      const bool mean = meanCorrection && k == 0;
       std::vector<double> perSubject;
       for (const std::string& subject : subjects) {
         std::vector<double> e;
@@ -657,9 +663,9 @@ int main(int argc, char** argv) {
           if (walks[i].subject == subject && trains(walks[i], leftOut))
             e.insert(e.end(), c.scores[i].errMs[k].begin(), c.scores[i].errMs[k].end());
         }
-        if (!e.empty()) perSubject.push_back(eval::median(e));
+        if (!e.empty()) perSubject.push_back(mean ? eval::mean(e) : eval::median(e));
       }
-      corr[k] = -eval::median(perSubject);
+      corr[k] = -(mean ? eval::mean(perSubject) : eval::median(perSubject));
     }
     return corr;
   };
