@@ -94,7 +94,7 @@ private slots:
     // the walk (no two-pass alignment, lengths from the strides so far, footprints from 12 s),
     // but the same stages over the same events; a stride length within 3 % and a knee range
     // within 2 deg of the offline one, in the median (measured: under 0.1 % and 0.1 deg).
-    std::vector<double> lengthErr, kneeErr;
+    std::vector<double> lengthErr, kneeErr, confidenceErr;
     int filled = 0;
     for (const Stride& l : live.strides) {
       if (std::isfinite(l.strideLengthM) && std::isfinite(l.stepLengthM) && std::isfinite(l.speedMS) &&
@@ -104,6 +104,7 @@ private slots:
         if (o.side != l.side || std::abs(o.startS - l.startS) > 0.03) continue;
         lengthErr.push_back(std::abs(l.strideLengthM - o.strideLengthM) / o.strideLengthM);
         kneeErr.push_back(std::abs(l.kneeRomDeg - o.kneeRomDeg));
+        confidenceErr.push_back(std::abs(l.footStrikeConfidence - o.footStrikeConfidence)); // NaN if unrated
       }
     }
     qInfo("filled %d of %zu; median stride length off by %.2f %%, knee range by %.2f deg (%zu matched)", filled,
@@ -112,6 +113,10 @@ private slots:
     QVERIFY(lengthErr.size() >= live.strides.size() * 8 / 10);
     QVERIFY(median(lengthErr) < 0.03);
     QVERIFY(median(kneeErr) < 2.0);
+    // The stride's foot-strike confidence (issue 11 item 5) comes live too, rated as offline: the
+    // typical swing it is judged against is the window's, not the whole walk's, so within 0.1.
+    qInfo("foot-strike confidence off by %.3f in the median", median(confidenceErr));
+    QVERIFY(median(confidenceErr) < 0.1);
     // The summaries come with the strides: cadence, speed and distance as offline, within 10 %.
     QVERIFY(live.summary.has_value());
     qInfo("live cadence %.1f speed %.2f distance %.2f; offline %.1f %.2f %.2f", live.summary->cadenceStepsMin,
