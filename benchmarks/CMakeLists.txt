@@ -8,6 +8,10 @@ target_link_libraries(io_speed PRIVATE gt_io benchmark::benchmark gt_warnings)
 add_executable(live_stages live_stages.cpp)
 target_link_libraries(live_stages PRIVATE gt_gait gt_sim gt_warnings)
 
+# Each stride's latency from its closing foot strike to the live view, in device time.
+add_executable(live_stride_latency live_stride_latency.cpp)
+target_link_libraries(live_stride_latency PRIVATE gt_gait gt_sim gt_warnings)
+
 # The live path's latency and throughput (a program printing figures, not Google Benchmark).
 if(GT_BUILD_GUI)
   add_executable(live_latency live_latency.cpp)
