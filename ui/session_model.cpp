@@ -70,7 +70,17 @@ void SessionModel::appendLive(LiveAppend batch) {
   const bool gaitChanged =
       !batch.events.empty() || !batch.strides.empty() || batch.limbs.has_value() || batch.summary.has_value();
   result_.events.insert(result_.events.end(), batch.events.begin(), batch.events.end());
-  result_.strides.insert(result_.strides.end(), batch.strides.begin(), batch.strides.end());
+  // A stride given again (core gives a stride before its closing toe off is found, and again
+  // complete) replaces the one shown; it is among the newest.
+  for (const Stride& st : batch.strides) {
+    const auto same = std::find_if(result_.strides.rbegin(), result_.strides.rend(), [&](const Stride& g) {
+      return g.side == st.side && std::abs(g.startS - st.startS) < 1e-9;
+    });
+    if (same != result_.strides.rend())
+      *same = st;
+    else
+      result_.strides.push_back(st);
+  }
   if (batch.limbs) result_.limbs = *batch.limbs;
   if (batch.summary) {
     // The provisional summaries core gives with the strides; the offline pass refines them.

@@ -24,6 +24,10 @@ constexpr double kTrimSlackS = 2.0;
 constexpr std::size_t kMaxLengthRows = 400;
 // A pause this long between strides starts a new walking bout (for the speed's walking time).
 constexpr double kBoutPauseS = 2.0;
+// The stages need a stance and a stride in the window: the standing's last half second and a
+// little more than one cycle of walking (the first strides, in a provisional frame before the
+// sensors are aligned: streaming.cpp).
+constexpr double kMinWindowS = 2.0;
 
 template <class V> void dropFront(V& v, std::size_t count) {
   v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(count));
@@ -44,9 +48,45 @@ struct LiveWindow::Signals {
 struct LiveWindow::Staged {
   PerSide<LegTrack> legs;
   std::vector<StrideRef> refs;
-  std::vector<bool> take; // per ref: new and complete, given now
+  std::vector<bool> take;     // per ref: given now
+  std::vector<bool> complete; // per ref: its closing toe off found (given for the last time)
   std::vector<Stride> strides;
 };
+
+// A leg's newest foot strike with no toe off found after it yet, and the toe off that stands in
+// for it: the strike plus the leg's stance time before (the stance's share of the cycle changes
+// little from one stride to the next). Ready once the window holds the stance's foot-flat search
+// range (SpatialParams::flatSearchEndFraction of it) and the flat windows' filter margin beyond.
+struct LiveWindow::Pending {
+  double footStrikePos = kNaN; // window positions
+  double toeOffPos = kNaN;
+  bool ready = false;
+};
+
+namespace {
+constexpr double kTypicalStanceShare = 0.6; // of the cycle, for a leg with no stance before
+constexpr double kFlatFilterMarginS = 0.2;  // placeFlatWindows filters this far beyond its range
+
+LiveWindow::Pending pendingStance(const SideEventPositions& ev, std::size_t n, double cycleS, double rate,
+                                  const SpatialParams& sp) {
+  LiveWindow::Pending out;
+  if (ev.footStrike.empty()) return out;
+  const double fs = ev.footStrike.back();
+  if (!ev.toeOff.empty() && ev.toeOff.back() > fs) return out;
+  double stance = kTypicalStanceShare * cycleS * rate;
+  if (ev.footStrike.size() >= 2) {
+    const double before = ev.footStrike[ev.footStrike.size() - 2];
+    const auto to = std::upper_bound(ev.toeOff.begin(), ev.toeOff.end(), before);
+    if (to != ev.toeOff.end() && *to < fs) stance = *to - before;
+  }
+  const double flatEnd =
+      sp.adaptiveFlatWindow ? std::max(sp.flatSearchEndFraction, sp.flatEndFraction) : sp.flatEndFraction;
+  out.footStrikePos = fs;
+  out.toeOffPos = fs + stance;
+  out.ready = static_cast<double>(n - 1) >= fs + flatEnd * stance + kFlatFilterMarginS * rate;
+  return out;
+}
+} // namespace
 
 LiveWindow::LiveWindow(const PipelineParams& params, const Setup& setup) : p_(params), setup_(setup) {}
 
@@ -83,7 +123,7 @@ LiveWindow::Output LiveWindow::update(bool flush) {
   Output out;
   const double rate = setup_.rateHz;
   const std::size_t n = timeS_.size();
-  if (n < static_cast<std::size_t>(3.0 * rate)) return out;
+  if (n < static_cast<std::size_t>(kMinWindowS * rate)) return out;
   Signals sig;
   sig.sk.rateHz = rate;
   sig.sk.timeS = &timeS_;
@@ -114,15 +154,25 @@ LiveWindow::Output LiveWindow::update(bool flush) {
   const PerSide<SideEventPositions> ev =
       detectLegEvents(sig.sk, sig.rightAt, raw_, sig.walking, sig.angles, cycleS_, p_);
   emitEvents(ev, n, flush, out);
-  // The stages run again only when a new swing has been seen: only then can a stance complete.
+  // The stages run again only when a new swing has been seen (only then can a stance complete)
+  // or a leg's newest stance has come far enough to give its stride before its toe off.
   double newestPeak = -1.0;
-  for (Side side : kBothSides)
+  bool pendingReady = false;
+  PerSide<Pending> pending;
+  for (Side side : kBothSides) {
     if (!ev[side].swingPeak.empty())
       newestPeak = std::max(newestPeak, ev[side].swingPeak.back() + static_cast<double>(windowStart_));
-  if (flush || newestPeak > lastStagedPeak_ + 0.5) {
-    lastStagedPeak_ = newestPeak;
+    pending[side] = pendingStance(ev[side], n, cycleS_, rate, p_.spatial);
+    const double strike = pending[side].footStrikePos + static_cast<double>(windowStart_);
+    if (pending[side].ready && strike > lastPendingStrike_[side] + 0.5) {
+      lastPendingStrike_[side] = strike;
+      pendingReady = true;
+    }
+  }
+  if (flush || pendingReady || newestPeak > lastStagedPeak_ + 0.5) {
+    lastStagedPeak_ = std::max(lastStagedPeak_, newestPeak);
     if (!thighPitch) sig.angles = computeSegmentAngles(sig.sk, p_.spatial, setup_.kneeAxis);
-    runStages(sig, ev, flush, out);
+    runStages(sig, ev, pending, flush, out);
   }
   return out;
 }
@@ -169,15 +219,50 @@ LengthEquations LiveWindow::combinedEquations(const LengthEquations& window, con
   return out;
 }
 
-void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, bool flush, Output& out) {
+// Which strides are given now: a new stride once its closing stance's toe off is found and the
+// swing after it seen (then neither moves with more look-ahead), or, before that, once its
+// closing stance is the leg's pending one and ready; at the end of the stream, all.
+void LiveWindow::chooseStrides(const PerSide<SideEventPositions>& ev, const PerSide<Pending>& pending, bool flush,
+                               Staged& st) const {
+  st.take.assign(st.refs.size(), false);
+  st.complete.assign(st.refs.size(), false);
+  for (std::size_t r = 0; r < st.refs.size(); ++r) {
+    const StrideRef& ref = st.refs[r];
+    const LegTrack& leg = st.legs[ref.side];
+    const double startS = timeAtPosition(timeS_, leg.stances[ref.j].footStrikePos);
+    if (startS <= lastFinalStartS_[ref.side] + 1e-9) continue;
+    const Stance& closing = leg.stances[ref.j + 1];
+    const auto& to = ev[ref.side].toeOff;
+    const auto& peaks = ev[ref.side].swingPeak;
+    const bool toeOffFound = std::binary_search(to.begin(), to.end(), closing.toeOffPos);
+    const bool swingSeen = !peaks.empty() && peaks.back() > closing.toeOffPos;
+    st.complete[r] = flush || (toeOffFound && swingSeen);
+    const Pending& pend = pending[ref.side];
+    const bool early = !toeOffFound && pend.ready && closing.footStrikePos == pend.footStrikePos &&
+                       startS > lastProvisionalStartS_[ref.side] + 1e-9;
+    st.take[r] = st.complete[r] || early;
+  }
+}
+
+void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, const PerSide<Pending>& pending,
+                           bool flush, Output& out) {
   const double rate = setup_.rateHz;
   const SpatialParams& sp = p_.spatial;
   Staged st;
-  st.legs = trackLegs(sig.sk, ev, sig.standEnd,
+  // The pending stances' toe offs stand in for those not found yet (the events given are ev's).
+  PerSide<SideEventPositions> staged = ev;
+  for (Side side : kBothSides)
+    if (pending[side].ready && !flush) staged[side].toeOff.push_back(pending[side].toeOffPos);
+  st.legs = trackLegs(sig.sk, staged, sig.standEnd,
                       sig.standingInWindow ? PerSide<std::optional<Eigen::Vector3d>>{} : leverArms_, sp);
   if (sig.standingInWindow) {
-    if (sp.zeroVelocity == ZeroVelocityModel::LeverArm)
-      for (Side side : kBothSides) leverArms_[side] = st.legs[side].leverArmSensorM;
+    // Kept from the stances whose toe offs were found (the later windows take it as it is):
+    // with a stand-in toe off staged, the legs are tracked again without it for the lever arm.
+    if (sp.zeroVelocity == ZeroVelocityModel::LeverArm) {
+      const bool standIn = !flush && (pending.left().ready || pending.right().ready);
+      const PerSide<LegTrack> found = standIn ? trackLegs(sig.sk, ev, sig.standEnd, {}, sp) : PerSide<LegTrack>{};
+      for (Side side : kBothSides) leverArms_[side] = (standIn ? found : st.legs)[side].leverArmSensorM;
+    }
   } else {
     // The window's first stance stands for the standing period it no longer holds: the
     // integration from it is no stride, and no footprint is carried through it.
@@ -185,21 +270,7 @@ void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>
       if (!st.legs[side].integrations.empty()) st.legs[side].integrations.front().valid = false;
   }
   st.refs = pairStrides(stancesOf(st.legs), rate, p_.events);
-  // A stride is given once its closing stance is complete: its toe off found and the swing
-  // after it seen (then neither moves with more look-ahead). At the end of the stream, all.
-  st.take.assign(st.refs.size(), false);
-  for (std::size_t r = 0; r < st.refs.size(); ++r) {
-    const StrideRef& ref = st.refs[r];
-    const LegTrack& leg = st.legs[ref.side];
-    const double startS = timeAtPosition(timeS_, leg.stances[ref.j].footStrikePos);
-    if (startS <= lastStrideStartS_[ref.side] + 1e-9) continue;
-    const Stance& closing = leg.stances[ref.j + 1];
-    const auto& to = ev[ref.side].toeOff;
-    const auto& peaks = ev[ref.side].swingPeak;
-    const bool toeOffFound = std::binary_search(to.begin(), to.end(), closing.toeOffPos);
-    const bool swingSeen = !peaks.empty() && peaks.back() > closing.toeOffPos;
-    st.take[r] = flush || (toeOffFound && swingSeen);
-  }
+  chooseStrides(ev, pending, flush, st);
   if (std::find(st.take.begin(), st.take.end(), true) == st.take.end()) return;
   const HipWidth hip = chooseHipWidth(p_.subject, sp);
   const LengthEquations windowEq = lengthEquations(st.legs, st.refs, sig.angles, headingRad_, hip.widthM);
@@ -213,8 +284,9 @@ void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>
   st.strides = strideParameters(
       StrideInput{st.legs, footprints, st.refs, eq, lengths, sig.angles, timeS_, turns, gapBefore_, noFaults, rate},
       p_.subject, sp);
+  // A stride given early is fitted now and kept when it is given complete.
   for (std::size_t r = 0; r < eq.rowOf.size(); ++r)
-    if (eq.rowOf[r]) rows_.push_back(eq.rows[*eq.rowOf[r]]);
+    if (eq.rowOf[r] && st.complete[r]) rows_.push_back(eq.rows[*eq.rowOf[r]]);
   while (rows_.size() > kMaxLengthRows) rows_.pop_front();
   const LimbLengths& l = lengths.limbs;
   if (!limbsSent_ || limbsSent_->source != l.source || std::abs(limbsSent_->thighM - l.thighM) > 1e-4 ||
@@ -241,8 +313,12 @@ void LiveWindow::emitStrides(const Signals& sig, const Staged& st, Output& out) 
     // the end of the walk. While the walk goes on it is not.
     if (ref.j + 2 >= leg.stances.size() && !sig.walking.empty() && sig.walking.back() && ref.j > 1)
       stride.quality &= ~kQualityGaitStartStop;
-    lastStrideStartS_[ref.side] = startS;
     out.strides.push_back(stride);
+    if (!st.complete[r]) {
+      lastProvisionalStartS_[ref.side] = startS;
+      continue; // the foot's path and the bouts take it when it is given complete
+    }
+    lastFinalStartS_[ref.side] = startS;
     // The foot's own displacements, for the distance as offline (feetPathM): the stride's, and
     // before the first stride the first step off the standing.
     FootPath& foot = at(feet_, ref.side);
@@ -260,7 +336,16 @@ void LiveWindow::emitStrides(const Signals& sig, const Staged& st, Output& out) 
   if (out.strides.empty()) return;
   std::sort(out.strides.begin(), out.strides.end(),
             [](const Stride& a, const Stride& b) { return a.startS < b.startS; });
-  strides_.insert(strides_.end(), out.strides.begin(), out.strides.end());
+  // A stride given again replaces the one given before (among the newest: looked for from the end).
+  for (const Stride& s : out.strides) {
+    const auto same = std::find_if(strides_.rbegin(), strides_.rend(), [&](const Stride& g) {
+      return g.side == s.side && std::abs(g.startS - s.startS) < 1e-9;
+    });
+    if (same != strides_.rend())
+      *same = s;
+    else
+      strides_.push_back(s);
+  }
   out.summary = summariseGait(strides_, events_, bouts_, walkedDistanceM(feet_));
 }
 

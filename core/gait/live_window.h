@@ -2,9 +2,12 @@
 // The live path's stages 6-10 (StreamingAnalyzer): the global signals of a trailing window of
 // frames, and over it the same stage functions as analyze(): walking, events by the detector
 // EventParams chooses, legs, strides, limb lengths, footprints, stride parameters and the
-// summaries. Each stride is given once, as soon as its closing stance is complete (its toe off
-// found and the next swing seen): about one stance and a swing's rise after its closing foot
-// strike. The cost per update is bounded by the window, not by the session's length.
+// summaries. Each stride is given as soon as its closing stance's foot-flat part is in the window:
+// its stride length and the footprint it ends on need the ankle still there (Eq. 13-15), which
+// the closing stance's toe off places. Until that toe off is found (a swing's rise later: over
+// 1.5 s after the strike below about 80 steps/min) the leg's previous stance time stands in for
+// it, and the stride is given again, complete, once its toe off is found and the next swing seen.
+// The cost per update is bounded by the window, not by the session's length.
 #pragma once
 
 #include "core/gait/lengths.h"
@@ -44,15 +47,19 @@ public:
   };
   struct Output {
     std::vector<GaitEvent> events;
+    // New strides, and strides given before given again (the same side and startS): the later
+    // replaces the earlier (a stride given before its closing toe off was found, complete now).
     std::vector<Stride> strides;
     std::optional<LimbLengths> limbs;   // set when the estimate changed
     std::optional<GaitSummary> summary; // over every stride so far, set when strides came
   };
 
+  struct Pending; // the newest stance of a leg while its toe off is not found (live_window.cpp)
+
   LiveWindow(const PipelineParams& params, const Setup& setup);
 
   void push(const LiveFrame& frame);
-  // Events older than half a cycle, and the strides completed since the last call. `flush`
+  // Events older than half a cycle, and the strides given since the last call. `flush`
   // (the end of the stream) gives every event and stride without waiting for look-ahead.
   Output update(bool flush);
   double cycleS() const { return cycleS_; }
@@ -62,7 +69,10 @@ private:
   struct Staged;  // one run of stages 7-10 over the window
   void trim();
   void emitEvents(const PerSide<SideEventPositions>& ev, std::size_t n, bool flush, Output& out);
-  void runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, bool flush, Output& out);
+  void runStages(const Signals& sig, const PerSide<SideEventPositions>& ev, const PerSide<Pending>& pending, bool flush,
+                 Output& out);
+  void chooseStrides(const PerSide<SideEventPositions>& ev, const PerSide<Pending>& pending, bool flush,
+                     Staged& st) const;
   void emitStrides(const Signals& sig, const Staged& st, Output& out);
   LengthEquations combinedEquations(const LengthEquations& window, const std::vector<bool>& take) const;
 
@@ -79,9 +89,11 @@ private:
   // Events given so far, absolute frame positions.
   PerSide<std::vector<double>> toeOffs_, footStrikes_;
   double lastStagedPeak_ = -1.0; // absolute position of the newest swing peak staged
-  PerSide<double> lastStrideStartS_ = PerSide<double>::filled(-1e300);
-  PerSide<std::optional<Eigen::Vector3d>> leverArms_; // from the window that held the standing
-  std::deque<LengthEquation> rows_;                   // Eq. 16 rows of the strides given
+  PerSide<double> lastFinalStartS_ = PerSide<double>::filled(-1e300);       // the newest stride given complete
+  PerSide<double> lastProvisionalStartS_ = PerSide<double>::filled(-1e300); // given before its toe off
+  PerSide<double> lastPendingStrike_ = PerSide<double>::filled(-1.0);       // absolute, staged while pending
+  PerSide<std::optional<Eigen::Vector3d>> leverArms_;                       // from the window that held the standing
+  std::deque<LengthEquation> rows_;                                         // Eq. 16 rows of the strides given
   std::optional<LimbLengths> limbsSent_;
   // Everything given, for the summaries (each a few numbers per stride).
   std::vector<Stride> strides_;

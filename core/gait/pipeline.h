@@ -37,8 +37,10 @@ AnalysisResult analyze(const Recording& recording, const PipelineParams& params 
 
 // Live: push frames as they arrive (device time), get poses at once and events, strides and
 // lengths as soon as they are known: events once half a cycle old, each stride with its
-// provisional parameters once its closing stance is complete (about 1.2 s after its closing
-// foot strike at 1.1 s cycles). Stages 6-10 are analyze()'s own functions over a trailing
+// provisional parameters once its closing stance's foot-flat part has passed (0.7-0.9 s after
+// its closing foot strike at 1.1 s cycles, 1.1-1.3 s at 70 steps/min), and again, complete, once
+// that stance's toe off is found; strides that close before the sensors are aligned come in a
+// provisional alignment first, and again once aligned. Stages 6-10 are analyze()'s own functions over a trailing
 // window (core/gait/live_window.h); the offline pass refines them (the whole recording's limb
 // lengths, the two-pass alignment, zero-phase filtering). Params that the live path cannot
 // honour are refused by the constructor (AnalysisError), as is a rate outside 50-1000 Hz.
@@ -49,6 +51,8 @@ public:
   struct Update {
     std::vector<Pose> poses;
     std::vector<GaitEvent> events;
+    // New strides and strides given again: one with the side and startS of a stride given
+    // before replaces it (each stride is given early, then complete).
     std::vector<Stride> strides;
     std::optional<LimbLengths> limbs;   // set when the estimate changed
     std::optional<GaitSummary> summary; // over every stride so far, set when strides came

@@ -256,16 +256,20 @@ struct StreamingAnalyzer::Impl {
     return FrameRange{walking.size() - len, walking.size()};
   }
 
-  void tryAlign(Update& up) {
-    const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
-    const std::optional<FrameRange> w = alignmentWindow(walking, up);
-    if (!w) return;
+  // The sensors' frames as one alignment window gives them.
+  struct Alignment {
+    std::array<Eigen::Quaterniond, kSegmentCount> refToGlobal{}, standingInv{};
+    std::array<double, kSegmentCount> twistOffset{};
+    PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
+  };
+
+  Alignment alignOn(const FrameRange& w, const std::vector<bool>& walking) const {
     PerSegment<double> angle{};
     for (Segment s : kAllSegments) {
-      const std::vector<Eigen::Vector3d> acc(at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w->begin),
-                                             at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w->end));
-      const std::vector<Eigen::Vector3d> gyr(at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w->begin),
-                                             at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w->end));
+      const std::vector<Eigen::Vector3d> acc(at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w.begin),
+                                             at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w.end));
+      const std::vector<Eigen::Vector3d> gyr(at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w.begin),
+                                             at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w.end));
       const HeadingEstimate h = estimateHeading(acc, gyr, p.alignment);
       angle[s] = h.valid ? h.lateralAngleRad : 0.0;
     }
@@ -274,55 +278,102 @@ struct StreamingAnalyzer::Impl {
       for (Side side : kBothSides) {
         const Segment t = thighOf(side);
         angle[t] = thighAngleByLean([&](std::size_t k) { return at(qRef, t)[k]; }, at(standingAttitude, t).conjugate(),
-                                    angle[t], w->begin, w->end, p.alignment);
+                                    angle[t], w.begin, w.end, p.alignment);
       }
       refineThighsByHinge([&](Segment s, std::size_t k) { return at(qRef, s)[k]; },
                           [&](Segment s) { return at(standingAttitude, s); }, walking.size(), walking, rate, angle);
     }
+    Alignment a;
     for (Segment seg : kAllSegments) {
-      at(refToGlobal, seg) = quatAboutZ(-angle[seg]);
+      at(a.refToGlobal, seg) = quatAboutZ(-angle[seg]);
       // The standing pose is the filters' start; the reference frame began there.
-      at(standingInv, seg) = (at(refToGlobal, seg) * at(standingAttitude, seg)).conjugate();
+      at(a.standingInv, seg) = (at(a.refToGlobal, seg) * at(standingAttitude, seg)).conjugate();
       std::vector<double> tw;
-      for (std::size_t k = w->begin; k < w->end; ++k)
-        tw.push_back(
-            twistAngleRad(at(refToGlobal, seg) * at(qRef, seg)[k] * at(standingInv, seg), Eigen::Vector3d::UnitZ()));
-      at(twistOffset, seg) = circularMeanRad(tw, {});
-      if (!std::isfinite(at(twistOffset, seg))) at(twistOffset, seg) = 0.0;
-      at(twistPrev, seg) = 0.0;
-      at(twistUnwrapped, seg) = 0.0;
-      at(driftMean, seg) = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+      for (std::size_t k = w.begin; k < w.end; ++k)
+        tw.push_back(twistAngleRad(at(a.refToGlobal, seg) * at(qRef, seg)[k] * at(a.standingInv, seg),
+                                   Eigen::Vector3d::UnitZ()));
+      at(a.twistOffset, seg) = circularMeanRad(tw, {});
+      if (!std::isfinite(at(a.twistOffset, seg))) at(a.twistOffset, seg) = 0.0;
     }
-    for (Side side : kBothSides) kneeAxis[side] = kneeAxisFor(at(twistOffset, thighOf(side)));
+    for (Side side : kBothSides) a.kneeAxis[side] = kneeAxisFor(at(a.twistOffset, thighOf(side)));
+    return a;
+  }
+
+  void tryAlign(Update& up) {
+    const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
+    const std::optional<FrameRange> w = alignmentWindow(walking, up);
+    if (!w) {
+      provisionalStrides(walking, up);
+      return;
+    }
+    const Alignment a = alignOn(*w, walking);
+    refToGlobal = a.refToGlobal;
+    standingInv = a.standingInv;
+    twistOffset = a.twistOffset;
+    kneeAxis = a.kneeAxis;
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      twistPrev[s] = 0.0;
+      twistUnwrapped[s] = 0.0;
+      driftMean[s] = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+    }
     headingMean = RunningMean(static_cast<std::size_t>(kDefaultCycleS * rate));
-    startWindow();
+    // The newest frame is added by track().
+    window.emplace(windowFor(a, timeS.size() - 1));
     aligned = true;
     state = State::Tracking;
   }
 
   // The live window starts with the history: the steps before the alignment are not lost. Its
-  // frames are in the frame just found (the walk was straight, along +Y); the newest is added
-  // by track().
-  void startWindow() {
+  // frames are in the frame `a` gives (the walk was straight, along +Y); the first `count`.
+  LiveWindow windowFor(const Alignment& a, std::size_t count) const {
     LiveWindow::Setup setup;
     setup.rateHz = rate;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
-      setup.standingSensorToGlobal.values[s] = refToGlobal[s] * standingAttitude[s];
-    setup.kneeAxis = kneeAxis;
+      setup.standingSensorToGlobal.values[s] = a.refToGlobal[s] * standingAttitude[s];
+    setup.kneeAxis = a.kneeAxis;
     setup.standingFrames = historyStart == 0 ? standingKept : 0;
-    window.emplace(p, setup);
-    for (std::size_t k = 0; k + 1 < timeS.size(); ++k) {
+    LiveWindow out(p, setup);
+    for (std::size_t k = 0; k < count; ++k) {
       LiveFrame f;
       f.raw = rawHistory[k];
       f.timeS = timeS[k];
       f.gapBefore = gapHistory[k];
       for (std::size_t s = 0; s < kSegmentCount; ++s) {
-        f.fromStanding.values[s] = refToGlobal[s] * qRef[s][k] * standingInv[s];
-        f.gyrGlobalRadS.values[s] = refToGlobal[s] * gyrRef[s][k];
-        f.accLinGlobalMs2.values[s] = refToGlobal[s] * accRef[s][k];
+        f.fromStanding.values[s] = a.refToGlobal[s] * qRef[s][k] * a.standingInv[s];
+        f.gyrGlobalRadS.values[s] = a.refToGlobal[s] * gyrRef[s][k];
+        f.accLinGlobalMs2.values[s] = a.refToGlobal[s] * accRef[s][k];
       }
-      window->push(f);
+      out.push(f);
     }
+    return out;
+  }
+
+  // Before the alignment's window of two gait cycles is complete, the first strides would wait
+  // for it (1.6 s after their closing foot strike on a normal walk). Each time the live window
+  // would look for events, the walking so far (at least kProvisionalWalkS) aligns the sensors
+  // provisionally and the stages run over the history in that frame: the strides they give come
+  // at once, and come again, in the alignment's frame, when it is reached. Nothing else is kept
+  // from it: no pose or event is given before the alignment.
+  static constexpr double kProvisionalWalkS = 1.1;                     // a cycle: a swing of each leg in the window
+  PerSide<double> provisionalGivenS = PerSide<double>::filled(-1e300); // the newest stride given so
+
+  void provisionalStrides(const std::vector<bool>& walking, Update& up) {
+    if (timeS.back() < nextEventCheck) return;
+    nextEventCheck = timeS.back() + kEventIntervalS;
+    std::size_t run = 0;
+    while (run < walking.size() && walking[walking.size() - 1 - run]) ++run;
+    if (static_cast<double>(run) < kProvisionalWalkS * rate) return;
+    LiveWindow provisional =
+        windowFor(alignOn(FrameRange{walking.size() - run, walking.size()}, walking), timeS.size());
+    LiveWindow::Output out = provisional.update(false);
+    bool given = false;
+    for (const Stride& s : out.strides) {
+      if (s.startS <= provisionalGivenS[s.side] + 1e-9) continue;
+      provisionalGivenS[s.side] = s.startS;
+      up.strides.push_back(s);
+      given = true;
+    }
+    if (given && out.summary) up.summary = out.summary;
   }
 
   static constexpr double kMinSwingRateRadS = 0.8; // a shank turning forward faster swings

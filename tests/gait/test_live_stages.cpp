@@ -19,8 +19,11 @@ using namespace gt;
 namespace {
 
 struct LiveRun {
-  std::vector<Stride> strides;
-  std::vector<double> strideLatencyS; // device time of the frame that brought it, less its endS
+  std::vector<Stride> strides;        // each as last given (a stride given again replaces the earlier)
+  std::vector<double> strideLatencyS; // device time of the frame that first brought it, less its endS
+  std::vector<Stride> firstGiven;     // each as first given
+  std::vector<bool> flushed;          // first given by finish()
+  std::size_t givenAgain = 0;         // strides given early, then again complete
   std::vector<GaitEvent> events;
   std::vector<LimbLengths> limbs;
   std::optional<GaitSummary> summary;
@@ -34,11 +37,22 @@ struct LiveRun {
 LiveRun runLive(const Recording& rec, const PipelineParams& params = {}) {
   LiveRun out;
   StreamingAnalyzer live(rec.rateHz, params);
-  auto take = [&](const StreamingAnalyzer::Update& u, double deviceTimeS) {
+  auto take = [&](const StreamingAnalyzer::Update& u, double deviceTimeS, bool finishing) {
     if (!u.poses.empty() && !std::isfinite(out.trackingFromS)) out.trackingFromS = deviceTimeS;
     for (const Stride& s : u.strides) {
+      const auto same = std::find_if(out.strides.begin(), out.strides.end(), [&](const Stride& g) {
+        return g.side == s.side && std::abs(g.startS - s.startS) < 1e-9;
+      });
+      if (same != out.strides.end()) {
+        *same = s;
+        ++out.givenAgain;
+        continue;
+      }
       out.strides.push_back(s);
+      out.firstGiven.push_back(s);
       out.strideLatencyS.push_back(deviceTimeS - s.endS);
+      out.flushed.push_back(finishing);
+      out.flushedStrides += finishing ? 1 : 0;
     }
     out.events.insert(out.events.end(), u.events.begin(), u.events.end());
     if (u.limbs) out.limbs.push_back(*u.limbs);
@@ -46,12 +60,34 @@ LiveRun runLive(const Recording& rec, const PipelineParams& params = {}) {
     out.warnings.insert(out.warnings.end(), u.warnings.begin(), u.warnings.end());
     out.standingS.push_back(u.standingS);
   };
-  for (const Frame& f : rec.frames) take(live.push(f), static_cast<double>(f.index) / rec.rateHz);
-  const std::size_t strides = out.strides.size(), events = out.events.size();
-  take(live.finish(), kNaN);
-  out.flushedStrides = out.strides.size() - strides;
+  for (const Frame& f : rec.frames) take(live.push(f), static_cast<double>(f.index) / rec.rateHz, false);
+  const std::size_t events = out.events.size();
+  take(live.finish(), kNaN, true);
   out.flushedEvents = out.events.size() - events;
   return out;
+}
+
+// Every stride given while streaming came within 1.5 s of device time after its closing foot
+// strike; the worst latency.
+double worstStreamedLatencyS(const LiveRun& live, std::size_t& streamed) {
+  double worst = 0.0;
+  streamed = 0;
+  for (std::size_t i = 0; i < live.strides.size(); ++i) {
+    if (live.flushed[i]) continue;
+    worst = std::max(worst, live.strideLatencyS[i]);
+    ++streamed;
+  }
+  return worst;
+}
+
+// A slow elderly-like walk (0.5 m/s at 70 steps/min, a 1.7 s cycle): its closing stance's toe
+// off comes over 1 s after the foot strike and is found a swing's rise later.
+sim::Scenario slowElderlyWalk() {
+  sim::Scenario sc = sim::scenario("elderly-corridor");
+  sc.gait = sim::GaitPattern::preset(sim::PatternKind::SlowElderly, 0.5);
+  sc.gait.cadenceStepsMin = 70.0;
+  sc.protocol.segments = {sim::WalkSegment::straight(10)};
+  return sc;
 }
 
 const Stride* lastOf(const std::vector<Stride>& strides, Side side) {
@@ -74,21 +110,18 @@ private slots:
     const AnalysisResult offline = analyze(s.recording);
     const LiveRun live = runLive(s.recording);
     QVERIFY(live.strides.size() >= offline.strides.size() * 8 / 10);
-    const std::size_t streamed = live.strides.size() - live.flushedStrides;
-    QVERIFY(streamed >= offline.strides.size() * 7 / 10);
-    // Strides that closed before the sensors were aligned come with the alignment (the steps
-    // before it are not lost); every later one within 1.5 s.
-    double worstLatencyS = 0.0;
-    std::size_t timed = 0;
-    for (std::size_t i = 0; i < streamed; ++i) {
-      if (live.strides[i].endS < live.trackingFromS) continue;
-      worstLatencyS = std::max(worstLatencyS, live.strideLatencyS[i]);
-      ++timed;
-    }
-    qInfo("live strides %zu (%zu at finish) of %zu offline; tracking from %.2f s; worst latency of %zu strides %.2f s "
-          "after the closing foot strike",
-          live.strides.size(), live.flushedStrides, offline.strides.size(), live.trackingFromS, timed, worstLatencyS);
-    QVERIFY(timed >= offline.strides.size() * 7 / 10);
+    // Every stride, the first ones too: those that closed before the sensors were aligned come
+    // in a provisional frame, and again once aligned.
+    std::size_t streamed = 0;
+    const double worstLatencyS = worstStreamedLatencyS(live, streamed);
+    const auto beforeAlignment = static_cast<std::size_t>(std::count_if(
+        live.strides.begin(), live.strides.end(), [&](const Stride& st) { return st.endS < live.trackingFromS; }));
+    qInfo("live strides %zu (%zu at finish, %zu given again) of %zu offline; tracking from %.2f s, %zu strides closed "
+          "before; worst latency of %zu strides %.2f s after the closing foot strike",
+          live.strides.size(), live.flushedStrides, live.givenAgain, offline.strides.size(), live.trackingFromS,
+          beforeAlignment, streamed, worstLatencyS);
+    QVERIFY(streamed >= offline.strides.size() * 8 / 10);
+    QVERIFY(beforeAlignment >= 1); // the case the provisional frame is for
     QVERIFY2(worstLatencyS <= 1.5, qPrintable(QString::number(worstLatencyS)));
     // Filled in, and near the offline values of the same strides: the live window sees less of
     // the walk (no two-pass alignment, lengths from the strides so far, footprints from 12 s),
@@ -120,6 +153,40 @@ private slots:
     QVERIFY(std::abs(live.summary->cadenceStepsMin - offline.cadenceStepsMin) < 0.10 * offline.cadenceStepsMin);
     QVERIFY(std::abs(live.summary->walkingSpeedMS - offline.walkingSpeedMS) < 0.10 * offline.walkingSpeedMS);
     QVERIFY(std::abs(live.summary->distanceM - offline.distanceM) < 0.10 * offline.distanceM);
+  }
+
+  // A slow walker's closing toe off comes over a second after the foot strike and is found a
+  // swing's rise later (1.6-1.7 s at 70 steps/min): each stride is given within 1.5 s all the
+  // same, before that toe off is known, and again complete once it is.
+  void streaming_slowWalk_givesEachStrideWithin1p5s_thenAgainComplete() {
+    const sim::Simulation s = sim::simulate(slowElderlyWalk(), 4);
+    const AnalysisResult offline = analyze(s.recording);
+    const LiveRun live = runLive(s.recording);
+    std::size_t streamed = 0;
+    const double worstLatencyS = worstStreamedLatencyS(live, streamed);
+    std::vector<double> earlyChange, lengthErr;
+    for (std::size_t i = 0; i < live.strides.size(); ++i) {
+      earlyChange.push_back(std::abs(live.firstGiven[i].strideLengthM - live.strides[i].strideLengthM) /
+                            live.strides[i].strideLengthM);
+      for (const Stride& o : offline.strides)
+        if (o.side == live.strides[i].side && std::abs(o.startS - live.strides[i].startS) < 0.03)
+          lengthErr.push_back(std::abs(live.strides[i].strideLengthM - o.strideLengthM) / o.strideLengthM);
+    }
+    qInfo("slow walk: cadence %.1f steps/min offline; %zu live strides (%zu streamed, %zu given again) of %zu offline; "
+          "worst latency %.2f s; early stride length off the complete one by %.2f %% in the median, %.2f %% at most; "
+          "complete off the offline one by %.2f %%",
+          offline.cadenceStepsMin, live.strides.size(), streamed, live.givenAgain, offline.strides.size(),
+          worstLatencyS, 100.0 * median(earlyChange), 100.0 * *std::max_element(earlyChange.begin(), earlyChange.end()),
+          100.0 * median(lengthErr));
+    QVERIFY(offline.cadenceStepsMin < 75.0); // the walk is as slow as the case needs
+    QVERIFY(streamed >= offline.strides.size() * 8 / 10);
+    QVERIFY2(worstLatencyS <= 1.5, qPrintable(QString::number(worstLatencyS)));
+    QVERIFY(live.givenAgain >= streamed / 2);
+    // Early, only the closing stance's foot-flat window differs: placed on the stance time of
+    // the stance before, which changes by a few per cent from stride to stride. Within 2 % in
+    // the median (measured: about 0.2 %); complete, within 3 % of offline as for the normal walk.
+    QVERIFY(median(earlyChange) < 0.02);
+    QVERIFY(median(lengthErr) < 0.03);
   }
 
   // Update::limbs is set when the estimate changed, and the estimate converges: it starts from
