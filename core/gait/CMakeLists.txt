@@ -19,6 +19,7 @@ add_library(gt_gait STATIC
   skeleton.cpp
   parameters.cpp
   live_window.cpp
+  live_skeleton.cpp
   plausibility.cpp
   streaming.cpp
   params.cpp

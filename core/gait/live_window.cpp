@@ -295,6 +295,40 @@ void LiveWindow::runStages(const Signals& sig, const PerSide<SideEventPositions>
     out.limbs = l;
   }
   emitStrides(sig, st, out);
+  giveFootprints(st, footprints, out);
+}
+
+void LiveWindow::giveFootprints(const Staged& st, const PerSide<std::vector<Eigen::Vector3d>>& footprints,
+                                Output& out) {
+  // Each leg's footprints up to the closing stance of its newest stride given complete.
+  PerSide<double> upToS = PerSide<double>::filled(-1e300);
+  for (std::size_t r = 0; r < st.refs.size(); ++r) {
+    if (!st.take[r] || !st.complete[r]) continue;
+    const StrideRef& ref = st.refs[r];
+    upToS[ref.side] =
+        std::max(upToS[ref.side], timeAtPosition(timeS_, st.legs[ref.side].stances[ref.j + 1].footStrikePos));
+  }
+  std::vector<Footprint> window = footprintsInTimeOrder(stancesOf(st.legs), footprints, timeS_, headingRad_);
+  // The window's chain starts at its first stance: it is moved onto the newest footprint given
+  // before that it holds (with none, as the run before it moved).
+  constexpr double kSameS = 0.05; // a stance's strike moves by a fraction of a sample between runs
+  auto same = [&](const Footprint& a, const Footprint& b) {
+    return a.side == b.side && std::abs(a.timeS - b.timeS) < kSameS;
+  };
+  for (auto given = footprintsGiven_.rbegin(); given != footprintsGiven_.rend(); ++given) {
+    const auto it = std::find_if(window.begin(), window.end(), [&](const Footprint& f) { return same(f, *given); });
+    if (it == window.end()) continue;
+    chainOffsetM_ = given->positionM - it->positionM;
+    break;
+  }
+  for (Footprint f : window) {
+    if (f.timeS > upToS[f.side] + 1e-9 || f.timeS < lastFootprintS_[f.side] + kSameS) continue;
+    f.positionM += chainOffsetM_;
+    lastFootprintS_[f.side] = f.timeS;
+    out.footprints.push_back(f);
+    footprintsGiven_.push_back(f);
+  }
+  while (footprintsGiven_.size() > 40) footprintsGiven_.pop_front();
 }
 
 void LiveWindow::emitStrides(const Signals& sig, const Staged& st, Output& out) {

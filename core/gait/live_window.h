@@ -52,6 +52,9 @@ public:
     std::vector<Stride> strides;
     std::optional<LimbLengths> limbs;   // set when the estimate changed
     std::optional<GaitSummary> summary; // over every stride so far, set when strides came
+    // The footprints of the stances of the strides given complete, each once, in time order,
+    // in one chain: the window places them from its first stance on, moved onto those given.
+    std::vector<Footprint> footprints;
   };
 
   struct Pending; // the newest stance of a leg while its toe off is not found (live_window.cpp)
@@ -74,6 +77,7 @@ private:
   void chooseStrides(const PerSide<SideEventPositions>& ev, const PerSide<Pending>& pending, bool flush,
                      Staged& st) const;
   void emitStrides(const Signals& sig, const Staged& st, Output& out);
+  void giveFootprints(const Staged& st, const PerSide<std::vector<Eigen::Vector3d>>& footprints, Output& out);
   LengthEquations combinedEquations(const LengthEquations& window, const std::vector<bool>& take) const;
 
   PipelineParams p_;
@@ -100,6 +104,9 @@ private:
   std::vector<GaitEvent> events_;
   std::array<FootPath, 2> feet_;
   std::vector<Interval> bouts_;
+  std::deque<Footprint> footprintsGiven_; // the newest, in the chain given
+  Eigen::Vector3d chainOffsetM_ = Eigen::Vector3d::Zero();
+  PerSide<double> lastFootprintS_ = PerSide<double>::filled(-1e300);
 };
 
 } // namespace gt

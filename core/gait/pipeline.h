@@ -56,6 +56,9 @@ public:
     std::vector<Stride> strides;
     std::optional<LimbLengths> limbs;   // set when the estimate changed
     std::optional<GaitSummary> summary; // over every stride so far, set when strides came
+    // Core's footprints (placeFootprints over the live window), each once, in the frame of the
+    // poses: given with the strides complete, and the skeleton's anchor is pulled onto them.
+    std::vector<Footprint> footprints;
     std::vector<std::string> warnings;
     State state = State::WaitingForStanding;
     // While calibrating, how long the patient has stood still so far; once calibrated, how

@@ -6,6 +6,7 @@
 // anchored on the foot that is on the ground now); events and strides follow with the
 // look-ahead their definitions need (half a cycle for events, the closing stance for a stride).
 // The offline pass over the finished recording refines all of it.
+#include "core/gait/live_skeleton.h"
 #include "core/gait/live_window.h"
 #include "core/gait/math.h"
 #include "core/gait/parameters.h"
@@ -24,26 +25,6 @@ constexpr double kHistoryS = 12.0;      // signals kept before the alignment, to
 constexpr double kEventIntervalS = 0.2; // how often the live window looks for new events
 constexpr double kDefaultCycleS = 1.1;
 constexpr double kStandingKeptS = 0.5; // of the standing period, kept as the first stance
-
-// A causal running mean over a fixed number of samples.
-class RunningMean {
-public:
-  explicit RunningMean(std::size_t window = 1) : window_(std::max<std::size_t>(1, window)) {}
-  double push(double x) {
-    values_.push_back(x);
-    sum_ += x;
-    if (values_.size() > window_) {
-      sum_ -= values_.front();
-      values_.pop_front();
-    }
-    return sum_ / static_cast<double>(values_.size());
-  }
-
-private:
-  std::size_t window_;
-  std::deque<double> values_;
-  double sum_ = 0.0;
-};
 
 std::string fmt1(double v) {
   const double r = std::round(v * 10.0) / 10.0;
@@ -107,20 +88,10 @@ struct StreamingAnalyzer::Impl {
   std::array<double, kSegmentCount> twistUnwrapped{};
   std::array<RunningMean, kSegmentCount> driftMean;
   RunningMean headingMean;
-  PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
-  PerSide<Biquad> lateralFilter{};
   double nextEventCheck = 0.0;
   std::optional<LiveWindow> window; // stages 6-10, once aligned
 
-  // Skeleton: the anchored foot and the limb lengths in use.
-  Side anchor = Side::Left;
-  Eigen::Vector3d anchorAnkle = Eigen::Vector3d::Zero();
-  PerSide<RunningMean> shankRateMean{{RunningMean(), RunningMean()}};
-  // Each shank's swing: on once its forward rate passes a share of its recent swing peak, off
-  // when the rate falls back through zero (the strike). swingPeakRadS decays slowly.
-  PerSide<bool> inSwing{{false, false}};
-  PerSide<double> swingPeakRadS{{0.0, 0.0}};
-  double thighM, shankM, hipW;
+  LiveSkeleton skeleton; // the poses, anchored on the stance foot, and the footprints placed with them
 
   Impl(double rateHz, const PipelineParams& params)
       : rate(rateHz), p(params),
@@ -128,13 +99,7 @@ struct StreamingAnalyzer::Impl {
                                                    OrientationFilter(params.orientation, rateHz),
                                                    OrientationFilter(params.orientation, rateHz),
                                                    OrientationFilter(params.orientation, rateHz)},
-        walkingPower(static_cast<std::size_t>(rateHz)) {
-    const bool entered = std::isfinite(params.subject.thighLengthM) && std::isfinite(params.subject.shankLengthM);
-    thighM = entered ? params.subject.thighLengthM : params.spatial.populationThighM;
-    shankM = entered ? params.subject.shankLengthM : params.spatial.populationShankM;
-    hipW = std::isfinite(params.subject.hipWidthM) ? params.subject.hipWidthM : params.spatial.populationHipWidthM;
-    for (auto& f : lateralFilter) f = Biquad::butterworthLowPass(params.cleaning.lowPassCutoffHz, rateHz);
-    for (auto& m : shankRateMean) m = RunningMean(std::max<std::size_t>(1, static_cast<std::size_t>(0.1 * rateHz)));
+        walkingPower(static_cast<std::size_t>(rateHz)), skeleton(params, rateHz) {
     for (auto& seg : preFilter)
       for (Biquad& b : seg) b = Biquad::butterworthLowPass(params.cleaning.lowPassCutoffHz, rateHz);
   }
@@ -310,7 +275,7 @@ struct StreamingAnalyzer::Impl {
     refToGlobal = a.refToGlobal;
     standingInv = a.standingInv;
     twistOffset = a.twistOffset;
-    kneeAxis = a.kneeAxis;
+    skeleton.setKneeAxes(a.kneeAxis);
     for (std::size_t s = 0; s < kSegmentCount; ++s) {
       twistPrev[s] = 0.0;
       twistUnwrapped[s] = 0.0;
@@ -376,8 +341,6 @@ struct StreamingAnalyzer::Impl {
     if (given && out.summary) up.summary = out.summary;
   }
 
-  static constexpr double kMinSwingRateRadS = 0.8; // a shank turning forward faster swings
-
   void track(Update& up) {
     LiveFrame lf;
     lf.raw = rawHistory.back();
@@ -405,7 +368,7 @@ struct StreamingAnalyzer::Impl {
     if (!p.alignment.trackHeadingPerStride) heading = std::abs(wrapAngleRad(heading)) > 0.5 * kPi ? kPi : 0.0;
     lf.walkingHeadingRad = heading;
     window->push(lf);
-    up.poses.push_back(poseOf(lf));
+    up.poses.push_back(skeleton.poseOf(lf, lastIndex));
     if (lf.timeS >= nextEventCheck) {
       nextEventCheck = lf.timeS + kEventIntervalS;
       take(window->update(false), up);
@@ -417,75 +380,11 @@ struct StreamingAnalyzer::Impl {
     up.strides.insert(up.strides.end(), out.strides.begin(), out.strides.end());
     if (out.limbs) {
       // The live skeleton takes the lengths as they converge.
-      thighM = out.limbs->thighM;
-      shankM = out.limbs->shankM;
+      skeleton.setLimbs(*out.limbs);
       up.limbs = out.limbs;
     }
     if (out.summary) up.summary = out.summary;
-  }
-
-  // The stance foot: the foot whose shank swings forward least is on the ground (the swinging
-  // shank turns forward at several rad/s). The new anchor is the foot that has just landed: its
-  // shank's swing ends at the strike, when the forward rate falls through zero. Before the
-  // first swing is seen, the foot whose shank turns forward least stands.
-  void updateAnchor(const FrameAngles& a, const Eigen::Vector3d& right, const PerSide<double>& lateral) {
-    std::optional<Side> landed;
-    for (Side side : kBothSides) {
-      swingPeakRadS[side] = std::max(lateral[side], swingPeakRadS[side] * (1.0 - 1.0 / (5.0 * rate)));
-      if (!inSwing[side] && lateral[side] > std::max(kMinSwingRateRadS, 0.3 * swingPeakRadS[side]))
-        inSwing[side] = true;
-      if (inSwing[side] && lateral[side] < 0.0) {
-        inSwing[side] = false;
-        landed = side;
-      }
-    }
-    const double mL = shankRateMean.left().push(lateral.left());
-    const double mR = shankRateMean.right().push(lateral.right());
-    const bool swingsSeen = swingPeakRadS.left() > kMinSwingRateRadS && swingPeakRadS.right() > kMinSwingRateRadS;
-    const Side now = swingsSeen ? landed.value_or(anchor) : (mL < mR ? Side::Left : Side::Right);
-    if (now != anchor && (swingsSeen || std::abs(mL - mR) > 0.5)) {
-      // The new anchor's ankle is where the skeleton puts it at this moment.
-      const Eigen::Vector3d hipOld =
-          anchorAnkle - (thighM * a.longAxis[thighOf(anchor)] + shankM * a.longAxis[shankOf(anchor)]);
-      const Eigen::Vector3d hipNew = hipOld + (anchor == Side::Left ? 1.0 : -1.0) * hipW * right;
-      anchorAnkle = hipNew + thighM * a.longAxis[thighOf(now)] + shankM * a.longAxis[shankOf(now)];
-      anchorAnkle.z() = p.spatial.ankleHeightM;
-      anchor = now;
-    }
-  }
-
-  Pose poseOf(const LiveFrame& lf) {
-    const FrameAngles a = anglesAt(lf.fromStanding, lf.walkingHeadingRad, kneeAxis, p.spatial.kneeAngle);
-    // The shanks' rate about the subject's right, for the anchor.
-    const Eigen::Vector3d right = rightOf(lf.walkingHeadingRad);
-    PerSide<double> lateral{};
-    for (Side side : kBothSides) lateral[side] = lateralFilter[side].step(lf.gyrGlobalRadS[shankOf(side)].dot(right));
-    updateAnchor(a, right, lateral);
-    Pose pose;
-    pose.index = lastIndex;
-    const Eigen::Vector3d hipAnchor =
-        anchorAnkle - (thighM * a.longAxis[thighOf(anchor)] + shankM * a.longAxis[shankOf(anchor)]);
-    const Eigen::Vector3d pelvis = hipAnchor + (anchor == Side::Left ? 0.5 : -0.5) * hipW * right;
-    const double standingKnee =
-        std::isfinite(p.subject.standingKneeFlexionDeg) ? p.subject.standingKneeFlexionDeg / kDegPerRad : 0.0;
-    for (Side side : kBothSides) {
-      const bool left = side == Side::Left;
-      const Eigen::Vector3d hip = pelvis + (left ? -0.5 : 0.5) * hipW * right;
-      const Eigen::Vector3d knee = hip + thighM * a.longAxis[thighOf(side)];
-      const Eigen::Vector3d ankle = knee + shankM * a.longAxis[shankOf(side)];
-      auto joint = [&](Joint j) -> Eigen::Vector3f& { return pose.jointGlobalM[static_cast<std::size_t>(j)]; };
-      joint(left ? Joint::LeftHip : Joint::RightHip) = hip.cast<float>();
-      joint(left ? Joint::LeftKnee : Joint::RightKnee) = knee.cast<float>();
-      joint(left ? Joint::LeftAnkle : Joint::RightAnkle) = ankle.cast<float>();
-      at(pose.kneeFlexionDeg, side) = static_cast<float>((a.kneeFlexionRad[side] + standingKnee) * kDegPerRad);
-      at(pose.stance, side) = side == anchor;
-    }
-    for (Segment s : kAllSegments) {
-      at(pose.segmentFromStanding, s) = lf.fromStanding[s].cast<float>();
-      at(pose.sagittalDeg, s) = static_cast<float>(a.sagittalRad[s] * kDegPerRad);
-      at(pose.frontalDeg, s) = static_cast<float>(a.frontalRad[s] * kDegPerRad);
-    }
-    return pose;
+    for (const Footprint& f : skeleton.place(std::move(out.footprints))) up.footprints.push_back(f);
   }
 };
 

@@ -25,6 +25,8 @@ struct LiveRun {
   std::vector<bool> flushed;          // first given by finish()
   std::size_t givenAgain = 0;         // strides given early, then again complete
   std::vector<GaitEvent> events;
+  std::vector<Footprint> footprints;
+  std::vector<Pose> poses;
   std::vector<LimbLengths> limbs;
   std::optional<GaitSummary> summary;
   std::vector<std::string> warnings;
@@ -55,6 +57,8 @@ LiveRun runLive(const Recording& rec, const PipelineParams& params = {}) {
       out.flushedStrides += finishing ? 1 : 0;
     }
     out.events.insert(out.events.end(), u.events.begin(), u.events.end());
+    out.footprints.insert(out.footprints.end(), u.footprints.begin(), u.footprints.end());
+    out.poses.insert(out.poses.end(), u.poses.begin(), u.poses.end());
     if (u.limbs) out.limbs.push_back(*u.limbs);
     if (u.summary) out.summary = u.summary;
     out.warnings.insert(out.warnings.end(), u.warnings.begin(), u.warnings.end());
@@ -187,6 +191,72 @@ private slots:
     // the median (measured: about 0.2 %); complete, within 3 % of offline as for the normal walk.
     QVERIFY(median(earlyChange) < 0.02);
     QVERIFY(median(lengthErr) < 0.03);
+  }
+
+  // The live view's footprints are core's (placeFootprints over the live window), each given
+  // once, in the frame of the poses: the steps between them are the offline footprints' steps,
+  // and the live skeleton's stance foot stands on them.
+  void streaming_givesFootprintsOnce_inTheSkeletonsFrame() {
+    const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 11);
+    const AnalysisResult offline = analyze(s.recording);
+    const LiveRun live = runLive(s.recording);
+    const std::vector<Footprint>& fps = live.footprints;
+    QVERIFY(fps.size() >= offline.footprints.size() * 9 / 10);
+    for (std::size_t i = 0; i < fps.size(); ++i)
+      for (std::size_t j = i + 1; j < fps.size(); ++j)
+        QVERIFY(!(fps[i].side == fps[j].side && std::abs(fps[i].timeS - fps[j].timeS) < 0.05));
+    const auto offlineOf = [&](const Footprint& f) -> const Footprint* {
+      for (const Footprint& o : offline.footprints)
+        if (o.side == f.side && std::abs(o.timeS - f.timeS) < 0.03) return &o;
+      return nullptr;
+    };
+    std::vector<double> stepErrM;
+    for (std::size_t k = 1; k < fps.size(); ++k) {
+      const Footprint* a = offlineOf(fps[k - 1]);
+      const Footprint* b = offlineOf(fps[k]);
+      if (!a || !b) continue;
+      const Eigen::Vector3d liveStep = fps[k].positionM - fps[k - 1].positionM;
+      const Eigen::Vector3d offlineStep = b->positionM - a->positionM;
+      stepErrM.push_back((liveStep - offlineStep).head<2>().norm());
+    }
+    // The skeleton's stance ankle a quarter of a second into each stance (the foot it anchors
+    // on then), once the skeleton stands on the footprints: it begins at the standing when the
+    // sensors are aligned, seconds into the walk, and moves onto the first footprint of a stance
+    // it anchored on (metres ahead).
+    std::vector<double> ankleErrM;
+    std::size_t beforePlaced = 0;
+    for (const Footprint& f : fps) {
+      const auto k = static_cast<std::int64_t>(std::lround((f.timeS + 0.25) * s.recording.rateHz));
+      const auto pose = std::find_if(live.poses.begin(), live.poses.end(), [&](const Pose& p) { return p.index == k; });
+      if (pose == live.poses.end() || !at(pose->stance, f.side)) continue;
+      const Eigen::Vector3f ankle =
+          pose->jointGlobalM[static_cast<std::size_t>(f.side == Side::Left ? Joint::LeftAnkle : Joint::RightAnkle)];
+      const double errM = (ankle.cast<double>() - f.positionM).head<2>().norm();
+      if (ankleErrM.empty() && errM > 1.0) {
+        ++beforePlaced;
+        continue;
+      }
+      ankleErrM.push_back(errM);
+    }
+    const std::size_t placed = ankleErrM.size();
+    std::sort(ankleErrM.begin(), ankleErrM.end());
+    qInfo("%zu live footprints of %zu offline; steps off the offline ones by %.3f m in the median, %.3f m at most; "
+          "the skeleton's stance ankle off its footprint by %.3f m in the median, %.3f m at the 80th percentile "
+          "(%zu stances, %zu before the skeleton stood on one)",
+          fps.size(), offline.footprints.size(), median(stepErrM), *std::max_element(stepErrM.begin(), stepErrM.end()),
+          median(ankleErrM), ankleErrM.empty() ? kNaN : ankleErrM[ankleErrM.size() * 8 / 10], placed, beforePlaced);
+    QVERIFY(stepErrM.size() >= fps.size() * 8 / 10);
+    // The same stages over the same events; the live window's alignment is the first pass only
+    // (its heading about 1 deg off the offline one's, 1 cm over a step) and its limb lengths come
+    // from fewer strides: 3 cm in the median.
+    QVERIFY(median(stepErrM) < 0.03);
+    // The skeleton's own step (its forward kinematics at each anchor switch) parts from core's
+    // by a few centimetres, and a footprint pulls it back about a second (two steps) after its
+    // strike: 10 cm in the median (measured 8 cm). It does not drift away: without the pull the
+    // skeleton covered three quarters of the walk (metres off by its end); 25 cm at the most.
+    QVERIFY(placed >= fps.size() / 2);
+    QVERIFY(median(ankleErrM) < 0.10);
+    QVERIFY(ankleErrM.back() < 0.25);
   }
 
   // Update::limbs is set when the estimate changed, and the estimate converges: it starts from

@@ -210,21 +210,13 @@ private slots:
     std::vector<GaitEvent> events;
     std::size_t poses = 0;
     bool tracked = false;
-    std::optional<Eigen::Vector3f> firstPelvis, lastPelvis;
-    std::int64_t firstIndex = 0, lastIndex = 0;
+    std::vector<std::pair<std::int64_t, Eigen::Vector3f>> pelvis;
     for (const Frame& f : s.recording.frames) {
       StreamingAnalyzer::Update u = live.push(f);
       events.insert(events.end(), u.events.begin(), u.events.end());
-      for (const Pose& p : u.poses) {
-        const Eigen::Vector3f hips = 0.5f * (p.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
-                                             p.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
-        if (!firstPelvis) {
-          firstPelvis = hips;
-          firstIndex = p.index;
-        }
-        lastPelvis = hips;
-        lastIndex = p.index;
-      }
+      for (const Pose& p : u.poses)
+        pelvis.emplace_back(p.index, 0.5f * (p.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                                             p.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]));
       poses += u.poses.size();
       tracked = tracked || u.state == StreamingAnalyzer::State::Tracking;
     }
@@ -234,9 +226,13 @@ private slots:
     QVERIFY(tracked);
     QVERIFY(poses > s.recording.frames.size() / 2);
     // The live skeleton walks: each foot anchors from its strike, so it covers the ground as the
-    // walker does, short only by the provisional lengths and the walk before the alignment.
-    QVERIFY(firstPelvis && lastPelvis);
-    const double liveTravelM = (*lastPelvis - *firstPelvis).head<2>().norm();
+    // walker does, short only by the provisional lengths. Over the last two thirds of its poses: it
+    // begins at the standing when the sensors are aligned and moves, once, onto core's footprints
+    // (seconds into the walk) when the first of a stance it anchored on comes.
+    QVERIFY(pelvis.size() > 100);
+    const auto [firstIndex, firstPelvis] = pelvis[pelvis.size() / 3];
+    const auto [lastIndex, lastPelvis] = pelvis.back();
+    const double liveTravelM = (lastPelvis - firstPelvis).head<2>().norm();
     // The truth's hips over the same frames (the live poses begin once the sensors are aligned).
     const auto truthHips = [&](std::int64_t index) {
       for (const Pose& p : s.truth.poses)
@@ -246,7 +242,7 @@ private slots:
       return Eigen::Vector3f(Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
     };
     const double walkedM = (truthHips(lastIndex) - truthHips(firstIndex)).head<2>().norm();
-    QVERIFY(std::isfinite(walkedM) && walkedM > 3.0);
+    QVERIFY2(std::isfinite(walkedM) && walkedM > 3.0, qPrintable(QString::number(walkedM)));
     qInfo("live skeleton travelled %.2f m of the walk's %.2f m", liveTravelM, walkedM);
     QVERIFY(liveTravelM > 0.6 * walkedM && liveTravelM < 1.2 * walkedM);
     int matched = 0;
