@@ -349,6 +349,7 @@ void LivePanel::onBatch(const device::LiveBatch& batch) {
   a.strides = batch.strides;
   a.limbs = batch.limbs;
   a.summary = batch.summary;
+  a.footprints = batch.footprints;
   a.warnings = batch.warnings;
   model_->appendLive(std::move(a));
   // The guide's 5 s of standing (CleaningParams::preferredStandingS): counted while the patient

@@ -8,12 +8,6 @@
 
 namespace gt::ui {
 
-namespace {
-// A footprint is placed once the foot has stood this many frames, so that the anchored
-// skeleton has settled on the new stance foot.
-constexpr std::size_t kFootprintSettleFrames = 2;
-} // namespace
-
 SessionModel::SessionModel(QObject* parent) : QObject(parent) {}
 
 void SessionModel::setAnalysis(AnalysisResult result, const QString& sourcePath,
@@ -29,11 +23,7 @@ void SessionModel::setAnalysis(AnalysisResult result, const QString& sourcePath,
     patient_ = patientFromMetadata(metadata);
     markers_.clear();
   }
-  poseTimesS_.clear();
-  stance_ = {};
-  inStance_ = {};
-  footprints_.clear();
-  coreFootprints_ = true;
+  resetIndexes();
   for (const gt::Footprint& f : result_.footprints) addFootprint(f);
   indexPosesFrom(0);
   indexStrides();
@@ -49,12 +39,7 @@ void SessionModel::beginLive(double rateHz, double t0S, const QString& title) {
   title_ = title;
   metadata_.clear();
   markers_.clear();
-  poseTimesS_.clear();
-  footStrikesS_.clear();
-  stance_ = {};
-  inStance_ = {};
-  footprints_.clear();
-  coreFootprints_ = false;
+  resetIndexes();
   emit reset();
 }
 
@@ -67,8 +52,8 @@ void SessionModel::appendLive(LiveAppend batch) {
     if (std::find(result_.warnings.begin(), result_.warnings.end(), w) == result_.warnings.end())
       result_.warnings.push_back(std::move(w));
   }
-  const bool gaitChanged =
-      !batch.events.empty() || !batch.strides.empty() || batch.limbs.has_value() || batch.summary.has_value();
+  const bool gaitChanged = !batch.events.empty() || !batch.strides.empty() || !batch.footprints.empty() ||
+                           batch.limbs.has_value() || batch.summary.has_value();
   result_.events.insert(result_.events.end(), batch.events.begin(), batch.events.end());
   // A stride given again (core gives a stride before its closing toe off is found, and again
   // complete) replaces the one shown; it is among the newest.
@@ -90,12 +75,8 @@ void SessionModel::appendLive(LiveAppend batch) {
     result_.walkingSpeedMS = batch.summary->walkingSpeedMS;
     result_.cadenceStepsMin = batch.summary->cadenceStepsMin;
   }
-  if (!batch.footprints.empty()) {
-    if (!coreFootprints_) footprints_.clear(); // core's replace the provisional ones
-    coreFootprints_ = true;
-    for (const gt::Footprint& f : batch.footprints) addFootprint(f);
-    result_.footprints.insert(result_.footprints.end(), batch.footprints.begin(), batch.footprints.end());
-  }
+  for (const gt::Footprint& f : batch.footprints) addFootprint(f);
+  result_.footprints.insert(result_.footprints.end(), batch.footprints.begin(), batch.footprints.end());
   indexPosesFrom(first);
   if (gaitChanged) {
     std::stable_sort(result_.events.begin(), result_.events.end(),
@@ -120,11 +101,7 @@ void SessionModel::clear() {
   sourcePath_.clear();
   metadata_.clear();
   markers_.clear();
-  poseTimesS_.clear();
-  footStrikesS_.clear();
-  stance_ = {};
-  inStance_ = {};
-  footprints_.clear();
+  resetIndexes();
   emit reset();
 }
 
@@ -168,6 +145,14 @@ void SessionModel::setMarkers(std::vector<Marker> markers) {
   emit markersChanged();
 }
 
+void SessionModel::resetIndexes() {
+  poseTimesS_.clear();
+  footStrikesS_.clear();
+  stance_ = {};
+  inStance_ = {};
+  footprints_.clear();
+}
+
 void SessionModel::indexPosesFrom(std::size_t first) {
   const auto& poses = result_.poses;
   const double rate = std::max(result_.rateHz, 1.0);
@@ -179,26 +164,9 @@ void SessionModel::indexPosesFrom(std::size_t first) {
     for (Side side : kBothSides) {
       auto& runs = at(stance_, side);
       const bool standing = at(p.stance, side);
-      if (standing && !at(inStance_, side)) {
-        runs.push_back(Interval{t, t});
-        at(stanceStartPose_, side) = i;
-        at(footprintPlaced_, side) = false;
-      }
+      if (standing && !at(inStance_, side)) runs.push_back(Interval{t, t});
       if (standing) runs.back().endS = t;
       at(inStance_, side) = standing;
-      // Live, until the batches bring core's footprints (the streaming analyser's to give): the
-      // settled stance ankle.
-      if (!coreFootprints_ && standing && !at(footprintPlaced_, side) &&
-          i - at(stanceStartPose_, side) >= kFootprintSettleFrames) {
-        const Eigen::Vector3f& ankle =
-            p.jointGlobalM[jointIndex(side == Side::Left ? Joint::LeftAnkle : Joint::RightAnkle)];
-        const Eigen::Vector3f hipLine =
-            p.jointGlobalM[jointIndex(Joint::RightHip)] - p.jointGlobalM[jointIndex(Joint::LeftHip)];
-        // The hip line points right, (cos h, sin h) for heading h counted from +Y.
-        const float heading = std::atan2(hipLine.y(), hipLine.x());
-        footprints_.push_back(Footprint{side, runs.back().startS, QVector3D(ankle.x(), ankle.y(), 0.0f), heading});
-        at(footprintPlaced_, side) = true;
-      }
     }
   }
 }

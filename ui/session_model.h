@@ -45,7 +45,7 @@ struct LiveAppend {
   std::optional<LimbLengths> limbs;
   std::optional<GaitSummary> summary; // core's, over every live stride so far
   std::vector<std::string> warnings;
-  std::vector<gt::Footprint> footprints; // core's, when the live analysis places them
+  std::vector<gt::Footprint> footprints; // core's, each once, in the poses' frame
 };
 
 class SessionModel : public QObject {
@@ -101,6 +101,7 @@ signals:
   void markerAdded(const gt::ui::Marker& marker); // by addMarker (not by setMarkers)
 
 private:
+  void resetIndexes(); // what the model derives from the analysis, emptied for a new one
   void indexPosesFrom(std::size_t first);
   void indexStrides();
   void addFootprint(const gt::Footprint& f);
@@ -113,9 +114,6 @@ private:
   std::vector<double> footStrikesS_;
   std::array<std::vector<Interval>, 2> stance_;
   std::array<bool, 2> inStance_{};
-  std::array<std::size_t, 2> stanceStartPose_{};
-  std::array<bool, 2> footprintPlaced_{};
-  bool coreFootprints_ = false; // live: the batches bring core's footprints
   std::vector<Footprint> footprints_;
   PatientDetails patient_;
   std::vector<Marker> markers_;

@@ -141,6 +141,19 @@ private slots:
     const double strideSpeed = strideM * cadence / 120.0;
     QVERIFY(std::abs(speed - strideSpeed) < 0.2 * strideSpeed);
     QVERIFY(panelHasSection(panel, QStringLiteral("provisional")));
+    // The 3D view's footprints while streaming are core's, as the batches brought them (the
+    // model places none of its own), in the skeleton's frame: the newest one is behind the
+    // walker by the second or so it takes to come (two steps, under 2.5 m at the demo's pace).
+    QTRY_VERIFY_WITH_TIMEOUT(model->footprints().size() >= 6, 10000);
+    QVERIFY(model->isLive());
+    QCOMPARE(model->footprints().size(), model->result().footprints.size());
+    const Pose& now = model->result().poses.back();
+    const Eigen::Vector3f pelvisM = 0.5f * (now.jointGlobalM[static_cast<std::size_t>(Joint::LeftHip)] +
+                                            now.jointGlobalM[static_cast<std::size_t>(Joint::RightHip)]);
+    const QVector3D newest = model->footprints().back().groundM;
+    const double behindM = std::hypot(newest.x() - pelvisM.x(), newest.y() - pelvisM.y());
+    qInfo("%zu footprints while streaming; the newest %.2f m from the pelvis", model->footprints().size(), behindM);
+    QVERIFY(behindM < 2.5);
     w_->live()->disconnectKit();
     QVERIFY(!model->isLive());
   }

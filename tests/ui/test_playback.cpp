@@ -176,6 +176,33 @@ private slots:
     QCOMPARE(pc.viewEndS(), model.endS());
   }
 
+  // Live, the model shows what the batches bring and computes nothing: core's footprints only
+  // (none from the poses' stance feet), and a stride given again (core gives each stride before
+  // its closing toe off is found, then complete) replaces the one shown.
+  void live_showsCoreFootprintsOnly_andAStrideGivenAgainReplacesIt() {
+    SessionModel model;
+    const AnalysisResult walk = syntheticWalk(20.0);
+    model.beginLive(kRateHz, 0.0, "live");
+    LiveAppend poses;
+    poses.poses.assign(walk.poses.begin(), walk.poses.begin() + 800);
+    model.appendLive(std::move(poses));
+    QCOMPARE(model.footprints().size(), std::size_t(0));
+    QVERIFY(!model.stanceIntervals()[0].empty()); // the poses' stance feet are indexed all the same
+    LiveAppend early;
+    early.strides = {walk.strides.at(0)};
+    early.strides[0].strideLengthM = 1.0;
+    model.appendLive(std::move(early));
+    LiveAppend complete;
+    complete.strides = {walk.strides.at(0)};
+    complete.strides[0].strideLengthM = 1.2;
+    complete.footprints = {walk.footprints.at(0), walk.footprints.at(1)};
+    model.appendLive(std::move(complete));
+    QCOMPARE(model.result().strides.size(), std::size_t(1));
+    QCOMPARE(model.result().strides[0].strideLengthM, 1.2);
+    QCOMPARE(model.footprints().size(), std::size_t(2));
+    QCOMPARE(model.footprints()[1].groundM.y(), static_cast<float>(walk.footprints.at(1).positionM.y()));
+  }
+
   void live_followsUntilMovedAndJumpsBack() {
     SessionModel model;
     PlaybackController pc(&model);

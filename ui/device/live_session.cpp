@@ -533,6 +533,7 @@ void AnalysisWorker::take(StreamingAnalyzer::Update&& u) {
   pending_.poses.insert(pending_.poses.end(), u.poses.begin(), u.poses.end());
   pending_.events.insert(pending_.events.end(), u.events.begin(), u.events.end());
   pending_.strides.insert(pending_.strides.end(), u.strides.begin(), u.strides.end());
+  pending_.footprints.insert(pending_.footprints.end(), u.footprints.begin(), u.footprints.end());
   pending_.warnings.insert(pending_.warnings.end(), u.warnings.begin(), u.warnings.end());
   if (u.limbs) pending_.limbs = u.limbs;
   if (u.summary) pending_.summary = u.summary;
@@ -555,7 +556,8 @@ void AnalysisWorker::finishStream() {
 }
 
 void AnalysisWorker::flush() {
-  const bool gait = !pending_.events.empty() || !pending_.strides.empty() || pending_.limbs || pending_.summary;
+  const bool gait = !pending_.events.empty() || !pending_.strides.empty() || !pending_.footprints.empty() ||
+                    pending_.limbs || pending_.summary;
   if (pending_.frames.empty() && !gait) return;
   LiveBatch out = std::move(pending_);
   pending_ = LiveBatch{};

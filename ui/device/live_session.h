@@ -62,6 +62,7 @@ struct LiveBatch {
   std::vector<Stride> strides;
   std::optional<LimbLengths> limbs;
   std::optional<GaitSummary> summary; // provisional, over every stride so far (core's summariseGait)
+  std::vector<Footprint> footprints;  // core's, each once, in the poses' frame
   std::vector<std::string> warnings;
   StreamingAnalyzer::State state = StreamingAnalyzer::State::WaitingForStanding;
   double standingS = 0.0; // StreamingAnalyzer::Update::standingS of the batch's last frame
