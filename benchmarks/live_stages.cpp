@@ -9,6 +9,7 @@
 #include "core/sim/simulate.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   std::vector<Slice> slices;
   std::int64_t index = 0;
   std::size_t strides = 0;
+  std::array<double, 2> lastStartS{-1e300, -1e300};
   for (int r = 0; r < repeats; ++r) {
     for (gt::Frame f : walk.frames) {
       f.index = index++;
@@ -45,8 +47,14 @@ int main(int argc, char** argv) {
       sl.pushS += s;
       sl.worstPushS = std::max(sl.worstPushS, s);
       ++sl.frames;
-      sl.strides += u.strides.size();
-      strides += u.strides.size();
+      // Each stride counted once: most are given twice (early, then complete; pipeline.h).
+      for (const gt::Stride& st : u.strides) {
+        double& last = lastStartS[st.side == gt::Side::Left ? 0 : 1];
+        if (st.startS <= last + 1e-9) continue;
+        last = st.startS;
+        ++sl.strides;
+        ++strides;
+      }
     }
   }
   std::printf("%d x %.0f s of the six-minute walk, %zu strides given live\n", repeats,

@@ -2,12 +2,11 @@
 // How long after its closing foot strike each stride's provisional parameters reach the live view
 // (issue 12: within 1.5 s of device time), for the simulator's walks streamed into one
 // StreamingAnalyzer each: a normal walk, a slow elderly-like walk (0.5 m/s, 70 steps/min) and a
-// hemiplegic one. Latency is device time: the frame whose push() brought the stride, less the
-// stride's closing foot strike (endS), never a clock. "first" is when a stride is first given,
-// "final" when it is given for the last time (a stride given early is given again, complete,
-// once its closing toe off is known or the sensors are aligned); strides given only by finish()
-// are left out (the stream ended before their look-ahead came). "early-final" is the largest
-// change of a stride length from its first to its last giving.
+// hemiplegic one, a slow normal one and a very slow one after a stroke. Latency is device time: the frame whose push()
+// brought the stride, less the stride's closing foot strike (endS), never a clock. "first" is when a stride is first
+// given, "final" when it is given for the last time (a stride given early is given again, complete, once its closing
+// toe off is known or the sensors are aligned); strides given only by finish() are left out (the stream ended before
+// their look-ahead came). "early-final" is the largest change of a stride length from its first to its last giving.
 //   live_stride_latency [SEEDS]
 #include "core/gait/math.h"
 #include "core/gait/pipeline.h"
@@ -39,6 +38,7 @@ std::vector<Walk> walks() {
   w.push_back({"elderly 0.5 m/s 70/min", slow});
   w.push_back({"hemiplegic 0.5 m/s", gt::sim::scenario("hemiplegic-straight")});
   w.push_back({"normal 0.5 m/s", gt::sim::scenario("normal-slow")});
+  w.push_back({"stroke 0.25 m/s", gt::sim::scenario("stroke-very-slow")});
   return w;
 }
 
