@@ -38,12 +38,13 @@ AnalysisResult analyze(const Recording& recording, const PipelineParams& params 
 // Live: push frames as they arrive (device time), get poses at once and events, strides and
 // lengths as soon as they are known: events once half a cycle old, each stride with its
 // provisional parameters once its closing stance's foot-flat part has passed (0.7-0.9 s after
-// its closing foot strike at 1.1 s cycles, 1.1-1.3 s at 70 steps/min), and again, complete, once
-// that stance's toe off is found; strides that close before the sensors are aligned come in a
-// provisional alignment first, and again once aligned. Stages 6-10 are analyze()'s own functions over a trailing
-// window (core/gait/live_window.h); the offline pass refines them (the whole recording's limb
-// lengths, the two-pass alignment, zero-phase filtering). Params that the live path cannot
-// honour are refused by the constructor (AnalysisError), as is a rate outside 50-1000 Hz.
+// its closing foot strike at 1.1 s cycles, 1.1-1.3 s at 70 steps/min), and again, complete,
+// once that stance's toe off is found; strides that close before the sensors are aligned come
+// in a provisional alignment first, and again once aligned. Stages 6-10 are analyze()'s own
+// functions over a trailing window (core/gait/live_window.h); the offline pass refines them
+// (the whole recording's limb lengths, the two-pass alignment, zero-phase filtering). Params
+// that the live path cannot honour are refused by the constructor (AnalysisError), as is a rate
+// outside 50-1000 Hz.
 class StreamingAnalyzer {
 public:
   enum class State { WaitingForStanding, Calibrating, WaitingForWalk, Tracking };

@@ -2,9 +2,10 @@
 // The live pipeline: the same stages as analyze(), fed frame by frame. Stages 2-4 (standing,
 // orientation, alignment, heading) run per frame here; stages 6-10 (events, strides, limb
 // lengths, footprints, stride parameters, summaries) are analyze()'s own functions over a
-// trailing window (live_window.h), run on each new swing. Poses come at once (the skeleton
-// anchored on the foot that is on the ground now); events and strides follow with the
-// look-ahead their definitions need (half a cycle for events, the closing stance for a stride).
+// trailing window (live_window.h), run on each new swing and each closing stance's foot-flat
+// part. Poses come at once (live_skeleton.h: anchored on the foot that is on the ground now, and
+// on core's footprints); events and strides follow with the look-ahead their definitions need
+// (half a cycle for events, the closing stance's foot flat for a stride, given again complete).
 // The offline pass over the finished recording refines all of it.
 #include "core/gait/live_skeleton.h"
 #include "core/gait/live_window.h"
