@@ -20,6 +20,7 @@ add_library(gt_gait STATIC
   parameters.cpp
   live_window.cpp
   assignment.cpp
+  live_skeleton.cpp
   plausibility.cpp
   streaming.cpp
   params.cpp

@@ -2,11 +2,13 @@
 // The live pipeline: the same stages as analyze(), fed frame by frame. Stages 2-4 (standing,
 // orientation, alignment, heading) run per frame here; stages 6-10 (events, strides, limb
 // lengths, footprints, stride parameters, summaries) are analyze()'s own functions over a
-// trailing window (live_window.h), run on each new swing. Poses come at once (the skeleton
-// anchored on the foot that is on the ground now); events and strides follow with the
-// look-ahead their definitions need (half a cycle for events, the closing stance for a stride).
+// trailing window (live_window.h), run on each new swing and each closing stance's foot-flat
+// part. Poses come at once (live_skeleton.h: anchored on the foot that is on the ground now, and
+// on core's footprints); events and strides follow with the look-ahead their definitions need
+// (half a cycle for events, the closing stance's foot flat for a stride, given again complete).
 // The offline pass over the finished recording refines all of it.
 #include "core/gait/assignment.h"
+#include "core/gait/live_skeleton.h"
 #include "core/gait/live_window.h"
 #include "core/gait/math.h"
 #include "core/gait/parameters.h"
@@ -25,26 +27,6 @@ constexpr double kHistoryS = 12.0;      // signals kept before the alignment, to
 constexpr double kEventIntervalS = 0.2; // how often the live window looks for new events
 constexpr double kDefaultCycleS = 1.1;
 constexpr double kStandingKeptS = 0.5; // of the standing period, kept as the first stance
-
-// A causal running mean over a fixed number of samples.
-class RunningMean {
-public:
-  explicit RunningMean(std::size_t window = 1) : window_(std::max<std::size_t>(1, window)) {}
-  double push(double x) {
-    values_.push_back(x);
-    sum_ += x;
-    if (values_.size() > window_) {
-      sum_ -= values_.front();
-      values_.pop_front();
-    }
-    return sum_ / static_cast<double>(values_.size());
-  }
-
-private:
-  std::size_t window_;
-  std::deque<double> values_;
-  double sum_ = 0.0;
-};
 
 std::string fmt1(double v) {
   const double r = std::round(v * 10.0) / 10.0;
@@ -109,20 +91,10 @@ struct StreamingAnalyzer::Impl {
   std::array<double, kSegmentCount> twistUnwrapped{};
   std::array<RunningMean, kSegmentCount> driftMean;
   RunningMean headingMean;
-  PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
-  PerSide<Biquad> lateralFilter{};
   double nextEventCheck = 0.0;
   std::optional<LiveWindow> window; // stages 6-10, once aligned
 
-  // Skeleton: the anchored foot and the limb lengths in use.
-  Side anchor = Side::Left;
-  Eigen::Vector3d anchorAnkle = Eigen::Vector3d::Zero();
-  PerSide<RunningMean> shankRateMean{{RunningMean(), RunningMean()}};
-  // Each shank's swing: on once its forward rate passes a share of its recent swing peak, off
-  // when the rate falls back through zero (the strike). swingPeakRadS decays slowly.
-  PerSide<bool> inSwing{{false, false}};
-  PerSide<double> swingPeakRadS{{0.0, 0.0}};
-  double thighM, shankM, hipW;
+  LiveSkeleton skeleton; // the poses, anchored on the stance foot, and the footprints placed with them
 
   Impl(double rateHz, const PipelineParams& params)
       : rate(rateHz), p(params),
@@ -130,13 +102,7 @@ struct StreamingAnalyzer::Impl {
                                                    OrientationFilter(params.orientation, rateHz),
                                                    OrientationFilter(params.orientation, rateHz),
                                                    OrientationFilter(params.orientation, rateHz)},
-        walkingPower(static_cast<std::size_t>(rateHz)) {
-    const bool entered = std::isfinite(params.subject.thighLengthM) && std::isfinite(params.subject.shankLengthM);
-    thighM = entered ? params.subject.thighLengthM : params.spatial.populationThighM;
-    shankM = entered ? params.subject.shankLengthM : params.spatial.populationShankM;
-    hipW = std::isfinite(params.subject.hipWidthM) ? params.subject.hipWidthM : params.spatial.populationHipWidthM;
-    for (auto& f : lateralFilter) f = Biquad::butterworthLowPass(params.cleaning.lowPassCutoffHz, rateHz);
-    for (auto& m : shankRateMean) m = RunningMean(std::max<std::size_t>(1, static_cast<std::size_t>(0.1 * rateHz)));
+        walkingPower(static_cast<std::size_t>(rateHz)), skeleton(params, rateHz) {
     for (auto& seg : preFilter)
       for (Biquad& b : seg) b = Biquad::butterworthLowPass(params.cleaning.lowPassCutoffHz, rateHz);
   }
@@ -291,18 +257,20 @@ struct StreamingAnalyzer::Impl {
     for (const SensorReassignment& r : reassignmentsOf(assignment)) up.warnings.push_back(reassignmentWarning(r));
   }
 
-  void tryAlign(Update& up) {
-    const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
-    const std::optional<FrameRange> w = alignmentWindow(walking, up);
-    if (!w) return;
-    // The walking found so far came from the streams as named, as offline (pipeline.cpp).
-    assignSegments(walking, up);
+  // The sensors' frames as one alignment window gives them.
+  struct Alignment {
+    std::array<Eigen::Quaterniond, kSegmentCount> refToGlobal{}, standingInv{};
+    std::array<double, kSegmentCount> twistOffset{};
+    PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
+  };
+
+  Alignment alignOn(const FrameRange& w, const std::vector<bool>& walking) const {
     PerSegment<double> angle{};
     for (Segment s : kAllSegments) {
-      const std::vector<Eigen::Vector3d> acc(at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w->begin),
-                                             at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w->end));
-      const std::vector<Eigen::Vector3d> gyr(at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w->begin),
-                                             at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w->end));
+      const std::vector<Eigen::Vector3d> acc(at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w.begin),
+                                             at(accRef, s).begin() + static_cast<std::ptrdiff_t>(w.end));
+      const std::vector<Eigen::Vector3d> gyr(at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w.begin),
+                                             at(gyrRef, s).begin() + static_cast<std::ptrdiff_t>(w.end));
       const HeadingEstimate h = estimateHeading(acc, gyr, p.alignment);
       angle[s] = h.valid ? h.lateralAngleRad : 0.0;
     }
@@ -311,58 +279,106 @@ struct StreamingAnalyzer::Impl {
       for (Side side : kBothSides) {
         const Segment t = thighOf(side);
         angle[t] = thighAngleByLean([&](std::size_t k) { return at(qRef, t)[k]; }, at(standingAttitude, t).conjugate(),
-                                    angle[t], w->begin, w->end, p.alignment);
+                                    angle[t], w.begin, w.end, p.alignment);
       }
       refineThighsByHinge([&](Segment s, std::size_t k) { return at(qRef, s)[k]; },
                           [&](Segment s) { return at(standingAttitude, s); }, walking.size(), walking, rate, angle);
     }
+    Alignment a;
     for (Segment seg : kAllSegments) {
-      at(refToGlobal, seg) = quatAboutZ(-angle[seg]);
+      at(a.refToGlobal, seg) = quatAboutZ(-angle[seg]);
       // The standing pose is the filters' start; the reference frame began there.
-      at(standingInv, seg) = (at(refToGlobal, seg) * at(standingAttitude, seg)).conjugate();
+      at(a.standingInv, seg) = (at(a.refToGlobal, seg) * at(standingAttitude, seg)).conjugate();
       std::vector<double> tw;
-      for (std::size_t k = w->begin; k < w->end; ++k)
-        tw.push_back(
-            twistAngleRad(at(refToGlobal, seg) * at(qRef, seg)[k] * at(standingInv, seg), Eigen::Vector3d::UnitZ()));
-      at(twistOffset, seg) = circularMeanRad(tw, {});
-      if (!std::isfinite(at(twistOffset, seg))) at(twistOffset, seg) = 0.0;
-      at(twistPrev, seg) = 0.0;
-      at(twistUnwrapped, seg) = 0.0;
-      at(driftMean, seg) = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+      for (std::size_t k = w.begin; k < w.end; ++k)
+        tw.push_back(twistAngleRad(at(a.refToGlobal, seg) * at(qRef, seg)[k] * at(a.standingInv, seg),
+                                   Eigen::Vector3d::UnitZ()));
+      at(a.twistOffset, seg) = circularMeanRad(tw, {});
+      if (!std::isfinite(at(a.twistOffset, seg))) at(a.twistOffset, seg) = 0.0;
     }
-    for (Side side : kBothSides) kneeAxis[side] = kneeAxisFor(at(twistOffset, thighOf(side)));
+    for (Side side : kBothSides) a.kneeAxis[side] = kneeAxisFor(at(a.twistOffset, thighOf(side)));
+    return a;
+  }
+
+  void tryAlign(Update& up) {
+    const std::vector<bool> walking(walkingFlags.begin(), walkingFlags.end());
+    const std::optional<FrameRange> w = alignmentWindow(walking, up);
+    if (!w) {
+      provisionalStrides(walking, up);
+      return;
+    }
+    // The walking found so far came from the streams as named, as offline (pipeline.cpp); the
+    // provisional strides before this point were too (a swapped leg's are given again here).
+    assignSegments(walking, up);
+    const Alignment a = alignOn(*w, walking);
+    refToGlobal = a.refToGlobal;
+    standingInv = a.standingInv;
+    twistOffset = a.twistOffset;
+    skeleton.setKneeAxes(a.kneeAxis);
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      twistPrev[s] = 0.0;
+      twistUnwrapped[s] = 0.0;
+      driftMean[s] = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+    }
     headingMean = RunningMean(static_cast<std::size_t>(kDefaultCycleS * rate));
-    startWindow();
+    // The newest frame is added by track().
+    window.emplace(windowFor(a, timeS.size() - 1));
     aligned = true;
     state = State::Tracking;
   }
 
   // The live window starts with the history: the steps before the alignment are not lost. Its
-  // frames are in the frame just found (the walk was straight, along +Y); the newest is added
-  // by track().
-  void startWindow() {
+  // frames are in the frame `a` gives (the walk was straight, along +Y); the first `count`.
+  LiveWindow windowFor(const Alignment& a, std::size_t count) const {
     LiveWindow::Setup setup;
     setup.rateHz = rate;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
-      setup.standingSensorToGlobal.values[s] = refToGlobal[s] * standingAttitude[s];
-    setup.kneeAxis = kneeAxis;
+      setup.standingSensorToGlobal.values[s] = a.refToGlobal[s] * standingAttitude[s];
+    setup.kneeAxis = a.kneeAxis;
     setup.standingFrames = historyStart == 0 ? standingKept : 0;
-    window.emplace(p, setup);
-    for (std::size_t k = 0; k + 1 < timeS.size(); ++k) {
+    LiveWindow out(p, setup);
+    for (std::size_t k = 0; k < count; ++k) {
       LiveFrame f;
       f.raw = rawHistory[k];
       f.timeS = timeS[k];
       f.gapBefore = gapHistory[k];
       for (std::size_t s = 0; s < kSegmentCount; ++s) {
-        f.fromStanding.values[s] = refToGlobal[s] * qRef[s][k] * standingInv[s];
-        f.gyrGlobalRadS.values[s] = refToGlobal[s] * gyrRef[s][k];
-        f.accLinGlobalMs2.values[s] = refToGlobal[s] * accRef[s][k];
+        f.fromStanding.values[s] = a.refToGlobal[s] * qRef[s][k] * a.standingInv[s];
+        f.gyrGlobalRadS.values[s] = a.refToGlobal[s] * gyrRef[s][k];
+        f.accLinGlobalMs2.values[s] = a.refToGlobal[s] * accRef[s][k];
       }
-      window->push(f);
+      out.push(f);
     }
+    return out;
   }
 
-  static constexpr double kMinSwingRateRadS = 0.8; // a shank turning forward faster swings
+  // Before the alignment's window of two gait cycles is complete, the first strides would wait
+  // for it (1.6 s after their closing foot strike on a normal walk). Each time the live window
+  // would look for events, the walking so far (at least kProvisionalWalkS) aligns the sensors
+  // provisionally and the stages run over the history in that frame: the strides they give come
+  // at once, and come again, in the alignment's frame, when it is reached. Nothing else is kept
+  // from it: no pose or event is given before the alignment.
+  static constexpr double kProvisionalWalkS = 1.1;                     // a cycle: a swing of each leg in the window
+  PerSide<double> provisionalGivenS = PerSide<double>::filled(-1e300); // the newest stride given so
+
+  void provisionalStrides(const std::vector<bool>& walking, Update& up) {
+    if (timeS.back() < nextEventCheck) return;
+    nextEventCheck = timeS.back() + kEventIntervalS;
+    std::size_t run = 0;
+    while (run < walking.size() && walking[walking.size() - 1 - run]) ++run;
+    if (static_cast<double>(run) < kProvisionalWalkS * rate) return;
+    LiveWindow provisional =
+        windowFor(alignOn(FrameRange{walking.size() - run, walking.size()}, walking), timeS.size());
+    LiveWindow::Output out = provisional.update(false);
+    bool given = false;
+    for (const Stride& s : out.strides) {
+      if (s.startS <= provisionalGivenS[s.side] + 1e-9) continue;
+      provisionalGivenS[s.side] = s.startS;
+      up.strides.push_back(s);
+      given = true;
+    }
+    if (given && out.summary) up.summary = out.summary;
+  }
 
   void track(Update& up) {
     LiveFrame lf;
@@ -391,7 +407,7 @@ struct StreamingAnalyzer::Impl {
     if (!p.alignment.trackHeadingPerStride) heading = std::abs(wrapAngleRad(heading)) > 0.5 * kPi ? kPi : 0.0;
     lf.walkingHeadingRad = heading;
     window->push(lf);
-    up.poses.push_back(poseOf(lf));
+    up.poses.push_back(skeleton.poseOf(lf, lastIndex));
     if (lf.timeS >= nextEventCheck) {
       nextEventCheck = lf.timeS + kEventIntervalS;
       take(window->update(false), up);
@@ -403,75 +419,11 @@ struct StreamingAnalyzer::Impl {
     up.strides.insert(up.strides.end(), out.strides.begin(), out.strides.end());
     if (out.limbs) {
       // The live skeleton takes the lengths as they converge.
-      thighM = out.limbs->thighM;
-      shankM = out.limbs->shankM;
+      skeleton.setLimbs(*out.limbs);
       up.limbs = out.limbs;
     }
     if (out.summary) up.summary = out.summary;
-  }
-
-  // The stance foot: the foot whose shank swings forward least is on the ground (the swinging
-  // shank turns forward at several rad/s). The new anchor is the foot that has just landed: its
-  // shank's swing ends at the strike, when the forward rate falls through zero. Before the
-  // first swing is seen, the foot whose shank turns forward least stands.
-  void updateAnchor(const FrameAngles& a, const Eigen::Vector3d& right, const PerSide<double>& lateral) {
-    std::optional<Side> landed;
-    for (Side side : kBothSides) {
-      swingPeakRadS[side] = std::max(lateral[side], swingPeakRadS[side] * (1.0 - 1.0 / (5.0 * rate)));
-      if (!inSwing[side] && lateral[side] > std::max(kMinSwingRateRadS, 0.3 * swingPeakRadS[side]))
-        inSwing[side] = true;
-      if (inSwing[side] && lateral[side] < 0.0) {
-        inSwing[side] = false;
-        landed = side;
-      }
-    }
-    const double mL = shankRateMean.left().push(lateral.left());
-    const double mR = shankRateMean.right().push(lateral.right());
-    const bool swingsSeen = swingPeakRadS.left() > kMinSwingRateRadS && swingPeakRadS.right() > kMinSwingRateRadS;
-    const Side now = swingsSeen ? landed.value_or(anchor) : (mL < mR ? Side::Left : Side::Right);
-    if (now != anchor && (swingsSeen || std::abs(mL - mR) > 0.5)) {
-      // The new anchor's ankle is where the skeleton puts it at this moment.
-      const Eigen::Vector3d hipOld =
-          anchorAnkle - (thighM * a.longAxis[thighOf(anchor)] + shankM * a.longAxis[shankOf(anchor)]);
-      const Eigen::Vector3d hipNew = hipOld + (anchor == Side::Left ? 1.0 : -1.0) * hipW * right;
-      anchorAnkle = hipNew + thighM * a.longAxis[thighOf(now)] + shankM * a.longAxis[shankOf(now)];
-      anchorAnkle.z() = p.spatial.ankleHeightM;
-      anchor = now;
-    }
-  }
-
-  Pose poseOf(const LiveFrame& lf) {
-    const FrameAngles a = anglesAt(lf.fromStanding, lf.walkingHeadingRad, kneeAxis, p.spatial.kneeAngle);
-    // The shanks' rate about the subject's right, for the anchor.
-    const Eigen::Vector3d right = rightOf(lf.walkingHeadingRad);
-    PerSide<double> lateral{};
-    for (Side side : kBothSides) lateral[side] = lateralFilter[side].step(lf.gyrGlobalRadS[shankOf(side)].dot(right));
-    updateAnchor(a, right, lateral);
-    Pose pose;
-    pose.index = lastIndex;
-    const Eigen::Vector3d hipAnchor =
-        anchorAnkle - (thighM * a.longAxis[thighOf(anchor)] + shankM * a.longAxis[shankOf(anchor)]);
-    const Eigen::Vector3d pelvis = hipAnchor + (anchor == Side::Left ? 0.5 : -0.5) * hipW * right;
-    const double standingKnee =
-        std::isfinite(p.subject.standingKneeFlexionDeg) ? p.subject.standingKneeFlexionDeg / kDegPerRad : 0.0;
-    for (Side side : kBothSides) {
-      const bool left = side == Side::Left;
-      const Eigen::Vector3d hip = pelvis + (left ? -0.5 : 0.5) * hipW * right;
-      const Eigen::Vector3d knee = hip + thighM * a.longAxis[thighOf(side)];
-      const Eigen::Vector3d ankle = knee + shankM * a.longAxis[shankOf(side)];
-      auto joint = [&](Joint j) -> Eigen::Vector3f& { return pose.jointGlobalM[static_cast<std::size_t>(j)]; };
-      joint(left ? Joint::LeftHip : Joint::RightHip) = hip.cast<float>();
-      joint(left ? Joint::LeftKnee : Joint::RightKnee) = knee.cast<float>();
-      joint(left ? Joint::LeftAnkle : Joint::RightAnkle) = ankle.cast<float>();
-      at(pose.kneeFlexionDeg, side) = static_cast<float>((a.kneeFlexionRad[side] + standingKnee) * kDegPerRad);
-      at(pose.stance, side) = side == anchor;
-    }
-    for (Segment s : kAllSegments) {
-      at(pose.segmentFromStanding, s) = lf.fromStanding[s].cast<float>();
-      at(pose.sagittalDeg, s) = static_cast<float>(a.sagittalRad[s] * kDegPerRad);
-      at(pose.frontalDeg, s) = static_cast<float>(a.frontalRad[s] * kDegPerRad);
-    }
-    return pose;
+    for (const Footprint& f : skeleton.place(std::move(out.footprints))) up.footprints.push_back(f);
   }
 };
 
