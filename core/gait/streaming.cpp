@@ -229,7 +229,7 @@ struct StreamingAnalyzer::Impl {
   // Stage 0 (core/gait/assignment.h) over the walking seen so far, with analyze()'s rule: a leg
   // whose thigh and shank are swapped has every per-sensor state exchanged, as if the streams
   // had been named right from the start, and process() exchanges the frames that follow.
-  void assignSegments(const std::vector<bool>& walking, Update& up) {
+  SegmentAssignment assignmentOver(const std::vector<bool>& walking) const {
     PerSegment<double> sum{}, rms = PerSegment<double>::filled(kNaN);
     std::size_t n = 0;
     for (std::size_t k = 0; k < walking.size(); ++k) {
@@ -240,7 +240,11 @@ struct StreamingAnalyzer::Impl {
     }
     if (n > 0)
       for (Segment s : kAllSegments) rms[s] = std::sqrt(sum[s] / static_cast<double>(n));
-    assignment = decideAssignment(rms, p.assignment);
+    return decideAssignment(rms, p.assignment);
+  }
+
+  void assignSegments(const std::vector<bool>& walking, Update& up) {
+    assignment = assignmentOver(walking);
     for (Side side : kBothSides) {
       if (!assignment.thighShankSwapped[side]) continue;
       const Segment t = thighOf(side), sh = shankOf(side);
@@ -367,6 +371,9 @@ struct StreamingAnalyzer::Impl {
     std::size_t run = 0;
     while (run < walking.size() && walking[walking.size() - 1 - run]) ++run;
     if (static_cast<double>(run) < kProvisionalWalkS * rate) return;
+    // A leg whose sensors look swapped gives no stride until the alignment swaps it back: its
+    // strides as named would be wrong and might not be given again to replace them.
+    if (assignmentOver(walking).anySwapped()) return;
     LiveWindow provisional =
         windowFor(alignOn(FrameRange{walking.size() - run, walking.size()}, walking), timeS.size());
     LiveWindow::Output out = provisional.update(false);

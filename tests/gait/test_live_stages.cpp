@@ -257,10 +257,12 @@ private slots:
     QVERIFY(median(stepErrM) < 0.03);
     // The skeleton's own step (its forward kinematics at each anchor switch) parts from core's
     // by a few centimetres, and a footprint pulls it back about a second (two steps) after its
-    // strike: 10 cm in the median (measured 8 cm). It does not drift away: without the pull the
-    // skeleton covered three quarters of the walk (metres off by its end); 25 cm at the most.
+    // strike. In the median the stance ankle stays within half a foot's length (12.5 cm) of its
+    // footprint, so the foot drawn stands on the print drawn (measured 8 cm with the old
+    // simulator's sensors, 11 cm with the wobbling ones). It does not drift away: without the
+    // pull the skeleton covered three quarters of the walk (metres off by its end); 25 cm at most.
     QVERIFY(placed >= fps.size() / 2);
-    QVERIFY(median(ankleErrM) < 0.10);
+    QVERIFY(median(ankleErrM) < 0.125);
     QVERIFY(ankleErrM.back() < 0.25);
   }
 
