@@ -49,6 +49,7 @@ struct Figures {
   double worstBeforeAlignS = 0; // strides that closed before the sensors were aligned
   double cadence = gt::kNaN;
   double worstLengthChangeM = 0; // a stride given early against its complete values
+  std::vector<std::string> late;  // the strides first given more than 1.5 s after their end
 };
 
 Figures measure(const gt::Recording& rec) {
@@ -88,6 +89,13 @@ Figures measure(const gt::Recording& rec) {
         f.worstLengthChangeM = std::max(f.worstLengthChangeM, std::abs(l.second - l.first));
     }
     if (end < trackingFromS) f.worstBeforeAlignS = std::max(f.worstBeforeAlignS, t.first - end);
+    if (t.first - end > 1.5) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%s stride %.2f-%.2f s given %.2f s after its end (poses from %.2f s)",
+                    key.first == 0 ? "left" : "right", static_cast<double>(key.second) / rec.rateHz, end,
+                    t.first - end, trackingFromS);
+      f.late.emplace_back(line);
+    }
     if (static_cast<double>(key.second) < firstStart) {
       firstStart = static_cast<double>(key.second);
       f.firstStrideS = t.first - end;
@@ -102,7 +110,10 @@ double worst(const std::vector<double>& v) { return v.empty() ? gt::kNaN : *std:
 } // namespace
 
 int main(int argc, char** argv) {
-  const int seeds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  // live_stride_latency [SEEDS] [--late]: --late lists every stride given more than 1.5 s late.
+  const int seeds = argc > 1 && argv[1][0] != '-' ? std::max(1, std::atoi(argv[1])) : 3;
+  bool listLate = false;
+  for (int i = 1; i < argc; ++i) listLate = listLate || std::string(argv[i]) == "--late";
   std::printf("stride latency, device time from the closing foot strike (s), %d seeds per walk\n", seeds);
   std::printf("%-24s %7s %8s %6s %12s %12s %8s %8s %11s %14s\n", "walk", "cadence", "strides", "early", "first stride",
               "pre-aligned", "median", "worst", "worst final", "early-final mm");
@@ -119,6 +130,8 @@ int main(int argc, char** argv) {
       all.worstBeforeAlignS = std::max(all.worstBeforeAlignS, f.worstBeforeAlignS);
       all.cadence = f.cadence;
       all.worstLengthChangeM = std::max(all.worstLengthChangeM, f.worstLengthChangeM);
+      if (listLate)
+        for (const std::string& l : f.late) std::fprintf(stderr, "  %s seed %d: %s\n", w.label.c_str(), seed, l.c_str());
     }
     std::printf("%-24s %7.1f %8zu %6zu %12.2f %12.2f %8.2f %8.2f %11.2f %14.0f\n", w.label.c_str(), all.cadence,
                 all.strides, all.early, all.firstStrideS, all.worstBeforeAlignS, gt::median(all.firstS),

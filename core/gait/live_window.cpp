@@ -66,6 +66,11 @@ struct LiveWindow::Pending {
 namespace {
 constexpr double kTypicalStanceShare = 0.6; // of the cycle, for a leg with no stance before
 constexpr double kFlatFilterMarginS = 0.2;  // placeFlatWindows filters this far beyond its range
+// The longest wait for the closing stance's foot-flat search range: the 1.5 s the live view has
+// to show a stride, less the filter margin above, the window's 0.2 s between event checks and
+// 0.2 s of headroom. A very slow walker's stance (over 1.3 s at 60 steps/min) is searched over its
+// first 0.9 s for the early stride, where its foot stands flat; the complete stride follows.
+constexpr double kMaxFlatWaitS = 0.9;
 
 LiveWindow::Pending pendingStance(const SideEventPositions& ev, std::size_t n, double cycleS, double rate,
                                   const SpatialParams& sp) {
@@ -81,6 +86,7 @@ LiveWindow::Pending pendingStance(const SideEventPositions& ev, std::size_t n, d
   }
   const double flatEnd =
       sp.adaptiveFlatWindow ? std::max(sp.flatSearchEndFraction, sp.flatEndFraction) : sp.flatEndFraction;
+  stance = std::min(stance, kMaxFlatWaitS * rate / flatEnd);
   out.footStrikePos = fs;
   out.toeOffPos = fs + stance;
   out.ready = static_cast<double>(n - 1) >= fs + flatEnd * stance + kFlatFilterMarginS * rate;
