@@ -49,7 +49,7 @@ struct Figures {
   double worstBeforeAlignS = 0; // strides that closed before the sensors were aligned
   double cadence = gt::kNaN;
   double worstLengthChangeM = 0; // a stride given early against its complete values
-  std::vector<std::string> late;  // the strides first given more than 1.5 s after their end
+  std::vector<std::string> late; // the strides first given more than 1.5 s after their end
 };
 
 Figures measure(const gt::Recording& rec) {
@@ -92,8 +92,8 @@ Figures measure(const gt::Recording& rec) {
     if (t.first - end > 1.5) {
       char line[160];
       std::snprintf(line, sizeof line, "%s stride %.2f-%.2f s given %.2f s after its end (poses from %.2f s)",
-                    key.first == 0 ? "left" : "right", static_cast<double>(key.second) / rec.rateHz, end,
-                    t.first - end, trackingFromS);
+                    key.first == 0 ? "left" : "right", static_cast<double>(key.second) / rec.rateHz, end, t.first - end,
+                    trackingFromS);
       f.late.emplace_back(line);
     }
     if (static_cast<double>(key.second) < firstStart) {
@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
       all.cadence = f.cadence;
       all.worstLengthChangeM = std::max(all.worstLengthChangeM, f.worstLengthChangeM);
       if (listLate)
-        for (const std::string& l : f.late) std::fprintf(stderr, "  %s seed %d: %s\n", w.label.c_str(), seed, l.c_str());
+        for (const std::string& l : f.late)
+          std::fprintf(stderr, "  %s seed %d: %s\n", w.label.c_str(), seed, l.c_str());
     }
     std::printf("%-24s %7.1f %8zu %6zu %12.2f %12.2f %8.2f %8.2f %11.2f %14.0f\n", w.label.c_str(), all.cadence,
                 all.strides, all.early, all.firstStrideS, all.worstBeforeAlignS, gt::median(all.firstS),
