@@ -9,6 +9,8 @@
 #include "core/io/recording_csv.h"
 #include "core/sim/simulate.h"
 
+#include "tests/support/real_walks.h"
+
 #include <QtTest>
 
 #include <algorithm>
@@ -17,11 +19,8 @@
 #include <string>
 
 using namespace gt;
-namespace fs = std::filesystem;
 
 namespace {
-
-fs::path dataDir() { return fs::path(GT_SOURCE_DIR) / ".." / "shared" / "data"; }
 
 // The two real walks whose left thigh and shank columns are swapped (their README, and
 // docs/accuracy.md: their left knee reads -44 deg at foot strike as named).
@@ -206,38 +205,26 @@ private slots:
   void everyRealWalk_onlyTheMislabelledLegsSwapped() {
     int walks = 0;
     double lowestPlain = 1e9, highestSwapped = 0.0;
-    for (const char* set : {"real-marzia", "real-marpino-dev"}) {
-      const fs::path dir = dataDir() / set;
-      std::error_code ec;
-      if (!fs::is_directory(dir, ec)) continue;
-      std::vector<fs::path> files;
-      for (const auto& entry : fs::directory_iterator(dir)) {
-        const std::string file = entry.path().filename().string();
-        if (file.rfind("walk", 0) == 0 && file.size() == 10 && entry.path().extension() == ".csv")
-          files.push_back(entry.path());
-      }
-      std::sort(files.begin(), files.end());
-      for (const fs::path& f : files) {
-        const std::string name = std::string(set) + "/" + f.stem().string();
-        const Recording rec = io::readRecordingCsv(f.string());
-        const SegmentAssignment a = stageZero(rec);
-        // The live analysis decides on the few strides before it aligns: the same answer.
-        const LiveRun live = runLive(rec);
-        const bool liveSwapped = std::any_of(live.warnings.begin(), live.warnings.end(), [](const std::string& w) {
-          return w.find("thigh and shank sensors were swapped") != std::string::npos;
-        });
-        QVERIFY2(liveSwapped == knownSwapped(name), name.c_str());
-        qInfo("%-26s shank/thigh rms rate: left %.2f right %.2f%s", name.c_str(), a.shankToThighSwing.left(),
-              a.shankToThighSwing.right(), a.anySwapped() ? "  -> swapped back" : "");
-        ++walks;
-        if (knownSwapped(name)) {
-          QVERIFY2(a.thighShankSwapped.left() && !a.thighShankSwapped.right(), name.c_str());
-          highestSwapped = std::max(highestSwapped, a.shankToThighSwing.left());
-          lowestPlain = std::min(lowestPlain, a.shankToThighSwing.right());
-        } else {
-          QVERIFY2(!a.anySwapped(), name.c_str());
-          lowestPlain = std::min({lowestPlain, a.shankToThighSwing.left(), a.shankToThighSwing.right()});
-        }
+    for (const test::RealWalkFile& walk : test::realWalkFiles()) {
+      const std::string& name = walk.name;
+      const Recording rec = io::readRecordingCsv(walk.csv.string());
+      const SegmentAssignment a = stageZero(rec);
+      // The live analysis decides on the few strides before it aligns: the same answer.
+      const LiveRun live = runLive(rec);
+      const bool liveSwapped = std::any_of(live.warnings.begin(), live.warnings.end(), [](const std::string& w) {
+        return w.find("thigh and shank sensors were swapped") != std::string::npos;
+      });
+      QVERIFY2(liveSwapped == knownSwapped(name), name.c_str());
+      qInfo("%-26s shank/thigh rms rate: left %.2f right %.2f%s", name.c_str(), a.shankToThighSwing.left(),
+            a.shankToThighSwing.right(), a.anySwapped() ? "  -> swapped back" : "");
+      ++walks;
+      if (knownSwapped(name)) {
+        QVERIFY2(a.thighShankSwapped.left() && !a.thighShankSwapped.right(), name.c_str());
+        highestSwapped = std::max(highestSwapped, a.shankToThighSwing.left());
+        lowestPlain = std::min(lowestPlain, a.shankToThighSwing.right());
+      } else {
+        QVERIFY2(!a.anySwapped(), name.c_str());
+        lowestPlain = std::min({lowestPlain, a.shankToThighSwing.left(), a.shankToThighSwing.right()});
       }
     }
     if (walks == 0) QSKIP("no real walks at ../shared/data (real-marzia, real-marpino-dev): nothing to judge");

@@ -12,6 +12,8 @@
 #include "core/io/recording_csv.h"
 #include "core/sim/simulate.h"
 
+#include "tests/support/real_walks.h"
+
 #include <QtTest>
 
 #include <algorithm>
@@ -22,8 +24,6 @@ using namespace gt;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path dataDir() { return fs::path(GT_SOURCE_DIR) / ".." / "shared" / "data"; }
 
 struct Reference {
   std::string group;
@@ -133,25 +133,13 @@ struct RealWalk {
 // The walks of both data sets with their reference events; empty when the data is absent.
 std::vector<RealWalk> realWalks() {
   std::vector<RealWalk> out;
-  for (const char* set : {"real-marzia", "real-marpino-dev"}) {
-    const fs::path dir = dataDir() / set;
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("walk", 0) == 0 && name.size() == 10 && entry.path().extension() == ".csv")
-        files.push_back(entry.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
-      const fs::path events = dir / (f.stem().string() + ".events.json");
-      if (!fs::exists(events)) continue;
-      out.push_back({std::string(set) + "/" + f.stem().string(), f, readReference(events)});
-      // Marzia's straight walks (walk01-walk11) are the 5 m walks of that set.
-      if (std::string(set) == "real-marzia")
-        out.back().ref.group = std::atoi(f.stem().string().c_str() + 4) <= 11 ? "straight" : "lap";
-    }
+  for (const test::RealWalkFile& walk : test::realWalkFiles()) {
+    const fs::path events = walk.dir / (walk.csv.stem().string() + ".events.json");
+    if (!fs::exists(events)) continue;
+    out.push_back({walk.name, walk.csv, readReference(events)});
+    // Marzia's straight walks (walk01-walk11) are the 5 m walks of that set.
+    if (walk.set == "real-marzia")
+      out.back().ref.group = std::atoi(walk.csv.stem().string().c_str() + 4) <= 11 ? "straight" : "lap";
   }
   return out;
 }
@@ -235,40 +223,32 @@ private slots:
   // own strides vary by far less than 60 % (the slowest elderly walk included).
   void realWalks_noStrideMerged() {
     int walks = 0;
-    for (const char* set : {"real-marzia", "real-marpino-dev"}) {
-      const fs::path dir = dataDir() / set;
-      std::error_code ec;
-      if (!fs::is_directory(dir, ec)) continue;
-      for (const auto& entry : fs::directory_iterator(dir)) {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind("walk", 0) != 0 || name.size() != 10 || entry.path().extension() != ".csv") continue;
-        const fs::path events = dir / (entry.path().stem().string() + ".events.json");
-        if (!fs::exists(events)) continue;
-        const Reference ref = readReference(events);
-        if (std::string(set) == "real-marpino-dev" && ref.group != "young" && ref.group != "elderly") continue;
-        const double cycleS = referenceCycleS(ref.events);
-        if (!std::isfinite(cycleS)) continue;
-        AnalysisResult r;
-        try {
-          r = analyze(io::readRecordingCsv(entry.path().string()), PipelineParams{});
-        } catch (const AnalysisError&) {
-          continue; // a refused walk (too short a standing start) merges nothing
-        }
-        ++walks;
-        double lastS = -1e300;
-        for (const GaitEvent& e : ref.events) lastS = std::max(lastS, e.timeS);
-        for (const Stride& s : r.strides) {
-          // Judged where the switches judge: a stride ending after their last event may span the
-          // stop before a final adjusting step (marpino-dev walk08: 1.7 s of stance), which is
-          // a stop, not a merge; the stride builder does not split it (reported in issue 11).
-          if (s.endS > lastS + 0.25 * cycleS) continue;
-          QVERIFY2(s.endS - s.startS <= 1.6 * cycleS,
-                   qPrintable(QString("%1/%2: stride %3-%4 s against a cycle of %5 s")
-                                  .arg(set, QString::fromStdString(name))
-                                  .arg(s.startS)
-                                  .arg(s.endS)
-                                  .arg(cycleS)));
-        }
+    for (const test::RealWalkFile& walk : test::realWalkFiles()) {
+      const fs::path events = walk.dir / (walk.csv.stem().string() + ".events.json");
+      if (!fs::exists(events)) continue;
+      const Reference ref = readReference(events);
+      if (walk.set == "real-marpino-dev" && ref.group != "young" && ref.group != "elderly") continue;
+      const double cycleS = referenceCycleS(ref.events);
+      if (!std::isfinite(cycleS)) continue;
+      AnalysisResult r;
+      try {
+        r = analyze(io::readRecordingCsv(walk.csv.string()), PipelineParams{});
+      } catch (const AnalysisError&) {
+        continue; // a refused walk (too short a standing start) merges nothing
+      }
+      ++walks;
+      double lastS = -1e300;
+      for (const GaitEvent& e : ref.events) lastS = std::max(lastS, e.timeS);
+      for (const Stride& s : r.strides) {
+        // Judged where the switches judge: a stride ending after their last event may span the
+        // stop before a final adjusting step (marpino-dev walk08: 1.7 s of stance), which is
+        // a stop, not a merge; the stride builder does not split it (reported in issue 11).
+        if (s.endS > lastS + 0.25 * cycleS) continue;
+        QVERIFY2(s.endS - s.startS <= 1.6 * cycleS, qPrintable(QString("%1: stride %2-%3 s against a cycle of %4 s")
+                                                                   .arg(QString::fromStdString(walk.name))
+                                                                   .arg(s.startS)
+                                                                   .arg(s.endS)
+                                                                   .arg(cycleS)));
       }
     }
     if (walks == 0) QSKIP("no real walks at ../shared/data (real-marzia, real-marpino-dev): nothing to judge");
