@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 namespace gt::eval {
@@ -426,6 +427,13 @@ StrideTiming compareStrideTiming(const std::vector<Stride>& truth, const std::ve
   }
   if (!tDs.empty()) t.meanDoubleSupportErrorS = mean(eDs) - mean(tDs);
   return t;
+}
+
+std::string tableCell(double v, int decimals) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  return b;
 }
 
 } // namespace gt::eval

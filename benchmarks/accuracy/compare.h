@@ -91,4 +91,7 @@ double mean(const std::vector<double>& v);
 double percentile(std::vector<double> v, double p); // p in [0, 100], linear between ranks
 double median(const std::vector<double>& v);
 
+// A figure for the printed tables: `decimals` digits after the point, "-" when it is missing.
+std::string tableCell(double v, int decimals);
+
 } // namespace gt::eval

@@ -70,12 +70,7 @@ struct Score {
   std::vector<GaitEvent> estEvents;
 };
 
-std::string fmt(double v, int d = 1) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", d, v);
-  return b;
-}
+std::string fmt(double v, int d = 1) { return eval::tableCell(v, d); }
 
 std::optional<Walk> readWalk(const fs::path& csv, const std::string& dataset) {
   Walk w;

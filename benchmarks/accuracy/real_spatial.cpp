@@ -18,12 +18,7 @@ namespace gt::eval {
 
 namespace {
 
-std::string fmt(double v, int decimals = 1) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
+std::string fmt(double v, int decimals = 1) { return tableCell(v, decimals); }
 
 std::string jsonText(const io::json::Value& root, const std::string& key) {
   for (const io::json::Member& m : root.members)

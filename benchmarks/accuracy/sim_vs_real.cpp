@@ -252,12 +252,7 @@ std::vector<double> meanPsd(const Location& L, bool acc) {
   return p;
 }
 
-std::string fmt(double v, int d = 2) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", d, v);
-  return b;
-}
+std::string fmt(double v, int d = 2) { return eval::tableCell(v, d); }
 
 // ---------------------------------------------------------------------------------------------
 // The walks.

@@ -18,12 +18,7 @@ namespace gt::eval {
 
 namespace {
 
-std::string fmt(double v, int decimals = 1) {
-  if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", decimals, v);
-  return b;
-}
+std::string fmt(double v, int decimals = 1) { return tableCell(v, decimals); }
 
 // The two walks whose left thigh and shank columns are swapped in the shared data (the
 // plausibility table flags them; docs/accuracy.md): shown with and without them.
