@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 namespace gt {
 
@@ -71,6 +73,37 @@ constexpr double kFlatFilterMarginS = 0.2;  // placeFlatWindows filters this far
 // 0.2 s of headroom. A very slow walker's stance (over 1.3 s at 60 steps/min) is searched over its
 // first 0.9 s for the early stride, where its foot stands flat; the complete stride follows.
 constexpr double kMaxFlatWaitS = 0.9;
+
+// The events that more look-ahead can no longer move. Swing peaks are chosen by height, one per
+// half cycle, so for half a cycle after a peak a taller one may still replace it: in a shuffle,
+// the wobble just after a foot strike stands for a swing until the swing comes, and with it a toe
+// off 30 ms after the strike and a foot strike after the wobble, which the next window undoes.
+// A swing peak comes 0.6 cycle or more after its leg's strike (stance is 55-70 % of the cycle);
+// a young one sooner than half a cycle after it is doubtful. Kept: the peaks before the first
+// doubtful one, the toe offs before the last kept peak and the foot strikes before the doubtful.
+SideEventPositions settledEvents(const SideEventPositions& ev, std::size_t n, double cycleS, double rate) {
+  SideEventPositions out = ev;
+  const double halfCycle = 0.5 * cycleS * rate;
+  const double youngFrom = static_cast<double>(n - 1) - halfCycle;
+  auto doubtful = [&](double peak) {
+    if (peak <= youngFrom) return false;
+    const auto strike = std::lower_bound(ev.footStrike.begin(), ev.footStrike.end(), peak);
+    return strike != ev.footStrike.begin() && peak - *std::prev(strike) < halfCycle;
+  };
+  const auto cut = std::find_if(ev.swingPeak.begin(), ev.swingPeak.end(), doubtful);
+  if (cut == ev.swingPeak.end()) return out;
+  out.swingPeak.assign(ev.swingPeak.begin(), cut);
+  const double lastKept = out.swingPeak.empty() ? -std::numeric_limits<double>::infinity() : out.swingPeak.back();
+  auto keepBefore = [](std::vector<double>& positions, std::vector<double>& confidence, double before) {
+    const auto count =
+        static_cast<std::size_t>(std::lower_bound(positions.begin(), positions.end(), before) - positions.begin());
+    positions.resize(count);
+    if (confidence.size() > count) confidence.resize(count);
+  };
+  keepBefore(out.toeOff, out.toeOffConfidence, lastKept);
+  keepBefore(out.footStrike, out.footStrikeConfidence, *cut);
+  return out;
+}
 
 LiveWindow::Pending pendingStance(const SideEventPositions& ev, std::size_t n, double cycleS, double rate,
                                   const SpatialParams& sp) {
@@ -160,15 +193,18 @@ LiveWindow::Output LiveWindow::update(bool flush) {
   const PerSide<SideEventPositions> ev =
       detectLegEvents(sig.sk, sig.rightAt, raw_, sig.walking, sig.angles, cycleS_, p_);
   emitEvents(ev, n, flush, out);
+  PerSide<SideEventPositions> settled = ev;
+  if (!flush && std::isfinite(cycleS_))
+    for (Side side : kBothSides) settled[side] = settledEvents(ev[side], n, cycleS_, rate);
   // The stages run again only when a new swing has been seen (only then can a stance complete)
   // or a leg's newest stance has come far enough to give its stride before its toe off.
   double newestPeak = -1.0;
   bool pendingReady = false;
   PerSide<Pending> pending;
   for (Side side : kBothSides) {
-    if (!ev[side].swingPeak.empty())
-      newestPeak = std::max(newestPeak, ev[side].swingPeak.back() + static_cast<double>(windowStart_));
-    pending[side] = pendingStance(ev[side], n, cycleS_, rate, p_.spatial);
+    if (!settled[side].swingPeak.empty())
+      newestPeak = std::max(newestPeak, settled[side].swingPeak.back() + static_cast<double>(windowStart_));
+    pending[side] = pendingStance(settled[side], n, cycleS_, rate, p_.spatial);
     const double strike = pending[side].footStrikePos + static_cast<double>(windowStart_);
     if (pending[side].ready && strike > lastPendingStrike_[side] + 0.5) {
       lastPendingStrike_[side] = strike;
@@ -178,7 +214,7 @@ LiveWindow::Output LiveWindow::update(bool flush) {
   if (flush || pendingReady || newestPeak > lastStagedPeak_ + 0.5) {
     lastStagedPeak_ = std::max(lastStagedPeak_, newestPeak);
     if (!thighPitch) sig.angles = computeSegmentAngles(sig.sk, p_.spatial, setup_.kneeAxis);
-    runStages(sig, ev, pending, flush, out);
+    runStages(sig, settled, pending, flush, out);
   }
   return out;
 }

@@ -198,6 +198,24 @@ private slots:
     QVERIFY(median(lengthErr) < 0.03);
   }
 
+  // A very slow walk after a stroke (0.25 m/s, 59 steps/min) shuffles: just after a foot strike
+  // the shank wobbles, and until the swing comes the window takes the wobble for one, with a toe
+  // off 30 ms after the strike. That stance had no stride given until the next window undid it
+  // (1.66 s after the strike for seed 1 before the live window kept only the settled events).
+  // Every stride of five walks within 1.5 s.
+  void streaming_strokeShuffle_givesEachStrideWithin1p5s() {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const sim::Simulation s = sim::simulate(sim::scenario("stroke-very-slow"), seed);
+      const LiveRun live = runLive(s.recording);
+      std::size_t streamed = 0;
+      const double worstLatencyS = worstStreamedLatencyS(live, streamed);
+      qInfo("stroke walk seed %d: %zu strides streamed, worst latency %.2f s", static_cast<int>(seed), streamed,
+            worstLatencyS);
+      QVERIFY(streamed >= 15);
+      QVERIFY2(worstLatencyS <= 1.5, qPrintable(QString::number(worstLatencyS)));
+    }
+  }
+
   // The live view's footprints are core's (placeFootprints over the live window), each given
   // once, in the frame of the poses: the steps between them are the offline footprints' steps,
   // and the live skeleton's stance foot stands on them.
@@ -205,7 +223,11 @@ private slots:
     const sim::Simulation s = sim::simulate(sim::scenario("normal-straight"), 11);
     const AnalysisResult offline = analyze(s.recording);
     const LiveRun live = runLive(s.recording);
-    const std::vector<Footprint>& fps = live.footprints;
+    // A step is between footprints in time order (the order the live view's trail draws them):
+    // a leg's footprints come with its strides given complete, so the two legs' may come a run
+    // apart and out of order.
+    std::vector<Footprint> fps = live.footprints;
+    std::stable_sort(fps.begin(), fps.end(), [](const Footprint& a, const Footprint& b) { return a.timeS < b.timeS; });
     QVERIFY(fps.size() >= offline.footprints.size() * 9 / 10);
     for (std::size_t i = 0; i < fps.size(); ++i)
       for (std::size_t j = i + 1; j < fps.size(); ++j)
