@@ -150,7 +150,8 @@ Header readHeader(LineReader& lines, std::string_view fileName) {
   throw ParseError(fileName, lines.lineNumber() + 1, 1, "no header line after the '#' lines");
 }
 
-ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, std::string_view fileName) {
+ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, std::string_view fileName,
+                     std::size_t requiredCount) {
   std::vector<std::string_view> names;
   std::vector<std::size_t> starts;
   for (std::size_t pos = 0;;) {
@@ -163,13 +164,12 @@ ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, 
   }
   ColumnMap map;
   map.fieldCount = names.size();
-  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
-  map.fieldOfWanted.assign(wanted.size(), kNone);
+  map.fieldOfWanted.assign(wanted.size(), kNoField);
   std::vector<bool> used(names.size(), false);
   for (std::size_t w = 0; w < wanted.size(); ++w) {
     for (std::size_t f = 0; f < names.size(); ++f) {
       if (names[f] != wanted[w]) continue;
-      if (map.fieldOfWanted[w] != kNone) {
+      if (map.fieldOfWanted[w] != kNoField) {
         throw ParseError(fileName, header.lineNumber, starts[f] + 1,
                          "column " + quoted(wanted[w]) + " is given twice (fields " +
                              std::to_string(map.fieldOfWanted[w] + 1) + " and " + std::to_string(f + 1) + ")");
@@ -179,8 +179,8 @@ ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, 
     }
   }
   std::vector<std::string_view> missing;
-  for (std::size_t w = 0; w < wanted.size(); ++w) {
-    if (map.fieldOfWanted[w] == kNone) missing.push_back(wanted[w]);
+  for (std::size_t w = 0; w < wanted.size() && w < requiredCount; ++w) {
+    if (map.fieldOfWanted[w] == kNoField) missing.push_back(wanted[w]);
   }
   if (!missing.empty()) {
     if (header.text.find('\r') != std::string_view::npos) throw ParseError(fileName, header.lineNumber, 0, kCrOnly);

@@ -77,9 +77,14 @@ struct ColumnMap {
   std::size_t fieldCount = 0;
 };
 
+// The field of a wanted column the file does not have (an optional one).
+inline constexpr std::size_t kNoField = static_cast<std::size_t>(-1);
+
 // Finds each wanted column by name. ParseError naming the column when one is missing or given
-// twice.
-ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, std::string_view fileName);
+// twice. The wanted columns from `requiredCount` on are optional: a file written before they
+// existed has none, and their field is kNoField.
+ColumnMap mapColumns(const Header& header, std::span<const std::string> wanted, std::string_view fileName,
+                     std::size_t requiredCount = static_cast<std::size_t>(-1));
 
 // One warning naming the columns that are read past, or "" when there are none.
 std::string unusedColumnsWarning(const ColumnMap& columns);

@@ -60,7 +60,9 @@ bool sameStride(const gt::Stride& a, const gt::Stride& b) {
                                         &gt::Stride::kneeAtFootStrikeDeg,
                                         &gt::Stride::kneePeakSwingDeg,
                                         &gt::Stride::speedMS,
-                                        &gt::Stride::headingDeg};
+                                        &gt::Stride::headingDeg,
+                                        &gt::Stride::footStrikeConfidence,
+                                        &gt::Stride::toeOffConfidence};
   for (auto f : fields) {
     if (!same(a.*f, b.*f)) return false;
   }
@@ -98,6 +100,13 @@ gt::AnalysisResult sampleWalk() {
   gt::AnalysisResult r = gt::test::makeWalk(w);
   r.strides[3].stepWidthM = gt::kNaN;
   r.strides[4].quality |= gt::kQualityGap | gt::kQualityPoorLengthFit;
+  // Rated events (issue 11): a weak one among clear ones, one unrated (the paper's rules rate none).
+  for (std::size_t k = 0; k < r.strides.size(); ++k) {
+    r.strides[k].footStrikeConfidence = 0.9 - 0.05 * static_cast<double>(k % 3);
+    r.strides[k].toeOffConfidence = k == 2 ? 0.25 : 0.8;
+  }
+  r.strides[5].toeOffConfidence = gt::kNaN;
+  for (std::size_t k = 0; k < r.events.size(); ++k) r.events[k].confidence = k == 1 ? gt::kNaN : 0.5 + 0.01 * k;
   r.summary = gt::summarise(r.strides);
   r.symmetry.swingTimePct = gt::kNaN;
   r.limbs.source = gt::ValueSource::Entered;
@@ -122,7 +131,7 @@ private slots:
     QCOMPARE(back.events.size(), r.events.size());
     for (std::size_t k = 0; k < r.events.size(); ++k) {
       QVERIFY(back.events[k].side == r.events[k].side && back.events[k].type == r.events[k].type &&
-              back.events[k].timeS == r.events[k].timeS);
+              back.events[k].timeS == r.events[k].timeS && same(back.events[k].confidence, r.events[k].confidence));
     }
     for (int side = 0; side < 2; ++side) QVERIFY(sameSummary(back.summary[side], r.summary[side]));
     QVERIFY(same(back.symmetry.stepLengthPct, r.symmetry.stepLengthPct));
@@ -163,15 +172,48 @@ private slots:
     gt::io::writeSummaryCsv(r, summary);
     gt::io::writeCycleCurvesCsv(r, cycles);
     const std::string header = strides.str().substr(0, strides.str().find('\n'));
-    QCOMPARE(header, std::string("side,start_s,end_s,toe_off_s,cycle_time_s,stance_time_s,swing_time_s,swing_ratio,"
-                                 "double_support_s,stride_length_m,step_length_m,step_width_m,knee_rom_deg,"
-                                 "knee_at_foot_strike_deg,knee_peak_swing_deg,speed_m_s,heading_deg,quality"));
+    QCOMPARE(header,
+             std::string("side,start_s,end_s,toe_off_s,cycle_time_s,stance_time_s,swing_time_s,swing_ratio,"
+                         "double_support_s,stride_length_m,step_length_m,step_width_m,knee_rom_deg,"
+                         "knee_at_foot_strike_deg,knee_peak_swing_deg,speed_m_s,heading_deg,foot_strike_confidence,"
+                         "toe_off_confidence,quality"));
     QVERIFY(summary.str().find("\nstride_length_m,") != std::string::npos);
     const std::size_t at = summary.str().find("# distance_m: ");
     QVERIFY(at != std::string::npos);
     QCOMPARE(std::stod(summary.str().substr(at + 14)), r.distanceM);
     QVERIFY(cycles.str().find("cycle_percent,left_knee_flexion_deg_mean,left_knee_flexion_deg_sd,") !=
             std::string::npos);
+  }
+
+  // Tables written before the events were rated (no confidence columns) still read, unrated.
+  void csvTables_withoutConfidenceColumns_readUnrated() {
+    std::ostringstream strides, events;
+    const gt::AnalysisResult r = sampleWalk();
+    gt::io::writeStridesCsv(r, strides);
+    gt::io::writeEventsCsv(r, events);
+    // Drop the two stride columns before quality, and the events' last one, as an older table.
+    std::string oldStrides;
+    for (const std::string& line : splitOn(strides.str(), '\n')) {
+      std::vector<std::string> f = splitOn(line + ",", ','); // the "," keeps an empty last field
+      f.erase(f.end() - 3, f.end() - 1);
+      std::string joined;
+      for (std::size_t i = 0; i < f.size(); ++i) joined += (i ? "," : "") + f[i];
+      oldStrides += joined + "\n";
+    }
+    QVERIFY(oldStrides.find("confidence") == std::string::npos);
+    std::string oldEvents;
+    for (const std::string& line : splitOn(events.str(), '\n')) oldEvents += line.substr(0, line.rfind(',')) + "\n";
+    QVERIFY(oldEvents.find("confidence") == std::string::npos);
+    const std::vector<gt::Stride> s = gt::io::parseStridesCsv(oldStrides, "strides.csv");
+    QCOMPARE(s.size(), r.strides.size());
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      QVERIFY(std::isnan(s[k].footStrikeConfidence) && std::isnan(s[k].toeOffConfidence));
+      QCOMPARE(s[k].strideLengthM, r.strides[k].strideLengthM);
+      QCOMPARE(s[k].quality, r.strides[k].quality);
+    }
+    const std::vector<gt::GaitEvent> e = gt::io::parseEventsCsv(oldEvents, "events.csv");
+    QCOMPARE(e.size(), r.events.size());
+    for (const gt::GaitEvent& ev : e) QVERIFY(std::isnan(ev.confidence));
   }
 
   void csvTables_badContent_oneLineErrorWithThePlace() {

@@ -43,6 +43,13 @@ const std::vector<StrideColumn>& strideColumns() {
   return columns;
 }
 
+// Written after heading_deg; read when present (a table written before them has none: NaN).
+const std::vector<StrideColumn>& strideConfidenceColumns() {
+  static const std::vector<StrideColumn> columns = {{"foot_strike_confidence", &gt::Stride::footStrikeConfidence},
+                                                    {"toe_off_confidence", &gt::Stride::toeOffConfidence}};
+  return columns;
+}
+
 gt::Side sideField(const csv::Row& row, std::size_t field) {
   const std::string_view v = trimBlanks(row.fields[field]);
   if (v == "left") return gt::Side::Left;
@@ -62,10 +69,14 @@ struct Table {
   csv::LineReader lines;
   csv::Header header;
   csv::ColumnMap columns;
-  Table(std::string_view text, std::string_view file, const std::vector<std::string>& wanted) : lines(text) {
+  // The wanted columns from `requiredCount` on are optional (see csv::mapColumns).
+  Table(std::string_view text, std::string_view file, const std::vector<std::string>& wanted,
+        std::size_t requiredCount = static_cast<std::size_t>(-1))
+      : lines(text) {
     header = csv::readHeader(lines, file);
-    columns = csv::mapColumns(header, wanted, file);
+    columns = csv::mapColumns(header, wanted, file, requiredCount);
   }
+  bool has(std::size_t wanted) const { return columns.fieldOfWanted[wanted] != csv::kNoField; }
   std::string_view field(const csv::Row& row, std::size_t wanted) const {
     return row.fields[columns.fieldOfWanted[wanted]];
   }
@@ -128,11 +139,16 @@ int countField(const Table& t, const csv::Row& row, std::size_t wanted) {
 void writeStridesCsv(const gt::AnalysisResult& r, std::ostream& out) {
   std::string line = "side";
   for (const StrideColumn& c : strideColumns()) line += "," + c.name;
+  for (const StrideColumn& c : strideConfidenceColumns()) line += "," + c.name;
   line += ",quality\n";
   put(out, line);
   for (const gt::Stride& s : r.strides) {
     line = std::string(gt::sideName(s.side));
     for (const StrideColumn& c : strideColumns()) {
+      line += ',';
+      appendValue(line, s.*c.field);
+    }
+    for (const StrideColumn& c : strideConfidenceColumns()) {
       line += ',';
       appendValue(line, s.*c.field);
     }
@@ -148,7 +164,9 @@ std::vector<gt::Stride> parseStridesCsv(std::string_view text, std::string_view 
   std::vector<std::string> wanted = {"side"};
   for (const StrideColumn& c : strideColumns()) wanted.push_back(c.name);
   wanted.push_back("quality");
-  Table t(text, file, wanted);
+  const std::size_t required = wanted.size();
+  for (const StrideColumn& c : strideConfidenceColumns()) wanted.push_back(c.name);
+  Table t(text, file, wanted, required);
   std::vector<gt::Stride> strides;
   csv::Row row;
   row.fileName = file;
@@ -158,7 +176,11 @@ std::vector<gt::Stride> parseStridesCsv(std::string_view text, std::string_view 
     for (std::size_t k = 0; k < strideColumns().size(); ++k) {
       s.*strideColumns()[k].field = t.number(row, k + 1, strideColumns()[k].name);
     }
-    const std::string_view flags = t.field(row, wanted.size() - 1);
+    for (std::size_t k = 0; k < strideConfidenceColumns().size(); ++k) {
+      const StrideColumn& c = strideConfidenceColumns()[k];
+      if (t.has(required + k)) s.*c.field = t.number(row, required + k, c.name);
+    }
+    const std::string_view flags = t.field(row, required - 1);
     for (std::size_t pos = 0; pos < flags.size();) {
       const std::size_t end = std::min(flags.find(' ', pos), flags.size());
       const std::string_view name = flags.substr(pos, end - pos);
@@ -175,16 +197,18 @@ std::vector<gt::Stride> parseStridesCsv(std::string_view text, std::string_view 
 }
 
 void writeEventsCsv(const gt::AnalysisResult& r, std::ostream& out) {
-  put(out, "side,type,time_s\n");
+  put(out, "side,type,time_s,confidence\n");
   for (const gt::GaitEvent& e : r.events) {
     std::string line = std::string(gt::sideName(e.side)) + "," + std::string(gt::eventTypeName(e.type)) + ",";
     appendShortest(line, e.timeS);
+    line += ',';
+    appendValue(line, e.confidence);
     put(out, line + "\n");
   }
 }
 
 std::vector<gt::GaitEvent> parseEventsCsv(std::string_view text, std::string_view file) {
-  Table t(text, file, {"side", "type", "time_s"});
+  Table t(text, file, {"side", "type", "time_s", "confidence"}, 3);
   std::vector<gt::GaitEvent> events;
   csv::Row row;
   row.fileName = file;
@@ -200,6 +224,7 @@ std::vector<gt::GaitEvent> parseEventsCsv(std::string_view text, std::string_vie
       row.fail(type.empty() ? t.field(row, 1) : type, "type: " + quoted(type) + " is neither foot_strike nor toe_off");
     }
     e.timeS = row.number(t.columns.fieldOfWanted[2], "time_s");
+    if (t.has(3)) e.confidence = t.number(row, 3, "confidence");
     events.push_back(e);
   }
   return events;
