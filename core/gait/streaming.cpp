@@ -84,13 +84,22 @@ struct StreamingAnalyzer::Impl {
   // measured from it.
   std::array<Eigen::Quaterniond, kSegmentCount> standingAttitude{};
   bool aligned = false;
-  std::array<Eigen::Quaterniond, kSegmentCount> refToGlobal{};
-  std::array<Eigen::Quaterniond, kSegmentCount> standingInv{};
-  std::array<double, kSegmentCount> twistOffset{};
-  std::array<double, kSegmentCount> twistPrev{};
-  std::array<double, kSegmentCount> twistUnwrapped{};
-  std::array<RunningMean, kSegmentCount> driftMean;
-  RunningMean headingMean;
+  // The sensors' frames as one alignment window gives them.
+  struct Alignment {
+    std::array<Eigen::Quaterniond, kSegmentCount> refToGlobal{}, standingInv{};
+    std::array<double, kSegmentCount> twistOffset{};
+    PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
+  };
+  Alignment alignment;
+  // The walking heading as the tracking follows it, frame by frame: each sensor's twist about the
+  // vertical unwrapped, their consensus averaged over a cycle, and each sensor's slow drift from
+  // it pulled back (as offline, track()).
+  struct HeadingTrack {
+    std::array<double, kSegmentCount> twistPrev{}, twistUnwrapped{};
+    std::array<RunningMean, kSegmentCount> driftMean;
+    RunningMean headingMean;
+  };
+  HeadingTrack headingTrack;
   double nextEventCheck = 0.0;
   std::optional<LiveWindow> window; // stages 6-10, once aligned
 
@@ -217,13 +226,17 @@ struct StreamingAnalyzer::Impl {
     std::optional<FrameRange> w = findStraightWindow(walking, yaw, rate, ap, walking.size() - len);
     if (w) return w;
     // A walk that keeps turning (a circle) has no straight window: after a while of walking,
-    // align on the latest window anyway, as offline does, and say so.
+    // align on its first window anyway, as offline does, and say so. The first, not the latest:
+    // its heading is still the standing's, which the reference frame began with (after a
+    // circle's 10 s the walker faces elsewhere, and the sensors' lateral axes found there put
+    // the shanks' rates on the wrong axis: its events and strides were nonsense).
     std::size_t run = 0;
     while (run < walking.size() && walking[walking.size() - 1 - run]) ++run;
     if (static_cast<double>(run) < kTurningFallbackS * rate) return std::nullopt;
     up.warnings.push_back("no straight walk found: the forward direction comes from a stretch that turns and is "
                           "less certain");
-    return FrameRange{walking.size() - len, walking.size()};
+    const std::size_t first = walking.size() - run;
+    return FrameRange{first, first + len};
   }
 
   // Stage 0 (core/gait/assignment.h) over the walking seen so far, with analyze()'s rule: a leg
@@ -260,13 +273,6 @@ struct StreamingAnalyzer::Impl {
     }
     for (const SensorReassignment& r : reassignmentsOf(assignment)) up.warnings.push_back(reassignmentWarning(r));
   }
-
-  // The sensors' frames as one alignment window gives them.
-  struct Alignment {
-    std::array<Eigen::Quaterniond, kSegmentCount> refToGlobal{}, standingInv{};
-    std::array<double, kSegmentCount> twistOffset{};
-    PerSide<Eigen::Vector3d> kneeAxis = PerSide<Eigen::Vector3d>::filled(Eigen::Vector3d::UnitX());
-  };
 
   Alignment alignOn(const FrameRange& w, const std::vector<bool>& walking) const {
     PerSegment<double> angle{};
@@ -314,26 +320,59 @@ struct StreamingAnalyzer::Impl {
     // The walking found so far came from the streams as named, as offline (pipeline.cpp); the
     // provisional strides before this point were too (a swapped leg's are given again here).
     assignSegments(walking, up);
-    const Alignment a = alignOn(*w, walking);
-    refToGlobal = a.refToGlobal;
-    standingInv = a.standingInv;
-    twistOffset = a.twistOffset;
-    skeleton.setKneeAxes(a.kneeAxis);
-    for (std::size_t s = 0; s < kSegmentCount; ++s) {
-      twistPrev[s] = 0.0;
-      twistUnwrapped[s] = 0.0;
-      driftMean[s] = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
-    }
-    headingMean = RunningMean(static_cast<std::size_t>(kDefaultCycleS * rate));
-    // The newest frame is added by track().
-    window.emplace(windowFor(a, timeS.size() - 1));
+    alignment = alignOn(*w, walking);
+    skeleton.setKneeAxes(alignment.kneeAxis);
+    // The history goes through the heading track first, and track() goes on from where it ends
+    // (the newest frame is added by track()).
+    headingTrack = newHeadingTrack();
+    window.emplace(windowFor(alignment, timeS.size() - 1, headingTrack));
     aligned = true;
     state = State::Tracking;
   }
 
+  HeadingTrack newHeadingTrack() const {
+    HeadingTrack t;
+    for (RunningMean& m : t.driftMean) m = RunningMean(static_cast<std::size_t>(p.alignment.driftSmoothingS * rate));
+    t.headingMean = RunningMean(static_cast<std::size_t>(kDefaultCycleS * rate));
+    return t;
+  }
+
+  // History frame k in the frame `a` gives, with the walking heading and each sensor's drift as
+  // the track `t` follows them (frame by frame, in order).
+  LiveFrame liveFrameAt(std::size_t k, const Alignment& a, HeadingTrack& t) const {
+    LiveFrame lf;
+    lf.raw = rawHistory[k];
+    lf.timeS = timeS[k];
+    lf.gapBefore = gapHistory[k];
+    std::array<double, kSegmentCount> rel{};
+    double consensus = 0.0;
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      const Eigen::Quaterniond q = a.refToGlobal[s] * qRef[s][k] * a.standingInv[s];
+      const double tw = wrapAngleRad(twistAngleRad(q, Eigen::Vector3d::UnitZ()) - a.twistOffset[s]);
+      t.twistUnwrapped[s] += wrapAngleRad(tw - t.twistPrev[s]);
+      t.twistPrev[s] = tw;
+      rel[s] = t.twistUnwrapped[s];
+      consensus += rel[s] / kSegmentCount;
+    }
+    for (std::size_t s = 0; s < kSegmentCount; ++s) {
+      // Each sensor's slow heading drift pulled to the consensus, as offline (track()).
+      const double drift = p.alignment.correctSensorHeadingDrift ? t.driftMean[s].push(rel[s] - consensus) : 0.0;
+      const Eigen::Quaterniond toGlobal = quatAboutZ(-drift) * a.refToGlobal[s];
+      lf.fromStanding.values[s] = toGlobal * qRef[s][k] * a.standingInv[s];
+      lf.gyrGlobalRadS.values[s] = toGlobal * gyrRef[s][k];
+      lf.accLinGlobalMs2.values[s] = toGlobal * accRef[s][k];
+    }
+    double heading = t.headingMean.push(consensus);
+    if (!p.alignment.trackHeadingPerStride) heading = std::abs(wrapAngleRad(heading)) > 0.5 * kPi ? kPi : 0.0;
+    lf.walkingHeadingRad = heading;
+    return lf;
+  }
+
   // The live window starts with the history: the steps before the alignment are not lost. Its
-  // frames are in the frame `a` gives (the walk was straight, along +Y); the first `count`.
-  LiveWindow windowFor(const Alignment& a, std::size_t count) const {
+  // frames are in the frame `a` gives (the walk was straight, along +Y), with the walking heading
+  // of the track `t` (a circle's history read on the heading of its start put the shanks' rates
+  // on the wrong axis, and its events and strides were nonsense); the first `count`.
+  LiveWindow windowFor(const Alignment& a, std::size_t count, HeadingTrack& t) const {
     LiveWindow::Setup setup;
     setup.rateHz = rate;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
@@ -341,18 +380,7 @@ struct StreamingAnalyzer::Impl {
     setup.kneeAxis = a.kneeAxis;
     setup.standingFrames = historyStart == 0 ? standingKept : 0;
     LiveWindow out(p, setup);
-    for (std::size_t k = 0; k < count; ++k) {
-      LiveFrame f;
-      f.raw = rawHistory[k];
-      f.timeS = timeS[k];
-      f.gapBefore = gapHistory[k];
-      for (std::size_t s = 0; s < kSegmentCount; ++s) {
-        f.fromStanding.values[s] = a.refToGlobal[s] * qRef[s][k] * a.standingInv[s];
-        f.gyrGlobalRadS.values[s] = a.refToGlobal[s] * gyrRef[s][k];
-        f.accLinGlobalMs2.values[s] = a.refToGlobal[s] * accRef[s][k];
-      }
-      out.push(f);
-    }
+    for (std::size_t k = 0; k < count; ++k) out.push(liveFrameAt(k, a, t));
     return out;
   }
 
@@ -374,8 +402,14 @@ struct StreamingAnalyzer::Impl {
     // A leg whose sensors look swapped gives no stride until the alignment swaps it back: its
     // strides as named would be wrong and might not be given again to replace them.
     if (assignmentOver(walking).anySwapped()) return;
+    // Aligned on the run's first stretch, as the alignment would be when it finds no straight one:
+    // a circle turns the walker away from the standing's heading within seconds, and the whole
+    // run's principal axes are then no segment's lateral axis.
+    const std::size_t first = walking.size() - run;
+    const auto len = static_cast<std::size_t>(std::lround(std::max(p.alignment.pcaWindowS, alignWindowS) * rate));
+    HeadingTrack track = newHeadingTrack();
     LiveWindow provisional =
-        windowFor(alignOn(FrameRange{walking.size() - run, walking.size()}, walking), timeS.size());
+        windowFor(alignOn(FrameRange{first, std::min(walking.size(), first + len)}, walking), timeS.size(), track);
     LiveWindow::Output out = provisional.update(false);
     bool given = false;
     for (const Stride& s : out.strides) {
@@ -388,31 +422,7 @@ struct StreamingAnalyzer::Impl {
   }
 
   void track(Update& up) {
-    LiveFrame lf;
-    lf.raw = rawHistory.back();
-    lf.timeS = timeS.back();
-    lf.gapBefore = gapHistory.back();
-    std::array<double, kSegmentCount> rel{};
-    double consensus = 0.0;
-    for (std::size_t s = 0; s < kSegmentCount; ++s) {
-      const Eigen::Quaterniond q = refToGlobal[s] * qRef[s].back() * standingInv[s];
-      const double tw = wrapAngleRad(twistAngleRad(q, Eigen::Vector3d::UnitZ()) - twistOffset[s]);
-      twistUnwrapped[s] += wrapAngleRad(tw - twistPrev[s]);
-      twistPrev[s] = tw;
-      rel[s] = twistUnwrapped[s];
-      consensus += rel[s] / kSegmentCount;
-    }
-    for (std::size_t s = 0; s < kSegmentCount; ++s) {
-      // Each sensor's slow heading drift pulled to the consensus, as offline (track()).
-      const double drift = p.alignment.correctSensorHeadingDrift ? driftMean[s].push(rel[s] - consensus) : 0.0;
-      const Eigen::Quaterniond toGlobal = quatAboutZ(-drift) * refToGlobal[s];
-      lf.fromStanding.values[s] = toGlobal * qRef[s].back() * standingInv[s];
-      lf.gyrGlobalRadS.values[s] = toGlobal * gyrRef[s].back();
-      lf.accLinGlobalMs2.values[s] = toGlobal * accRef[s].back();
-    }
-    double heading = headingMean.push(consensus);
-    if (!p.alignment.trackHeadingPerStride) heading = std::abs(wrapAngleRad(heading)) > 0.5 * kPi ? kPi : 0.0;
-    lf.walkingHeadingRad = heading;
+    const LiveFrame lf = liveFrameAt(timeS.size() - 1, alignment, headingTrack);
     window->push(lf);
     up.poses.push_back(skeleton.poseOf(lf, lastIndex));
     if (lf.timeS >= nextEventCheck) {

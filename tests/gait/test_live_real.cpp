@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The live path on the shared real walks: the same stages over the same frames must give the
+// strides the offline analysis gives, on the rectangle and circle laps too. The simulator's walks
+// are straight until their protocol turns; on Marzia's circles the live window's history frames
+// once carried no walking heading (the shanks' rates read on the standing's axis), and the
+// alignment and the provisional strides came from a stretch that had turned away from the
+// standing: 22-34 live strides for 17 offline, lengths 3-8 % off them in the median, strides first
+// given 8 s after their end.
+#include "core/gait/math.h"
+#include "core/gait/pipeline.h"
+#include "core/io/recording_csv.h"
+
+#include "tests/support/real_walks.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
+using namespace gt;
+
+namespace {
+
+struct Compared {
+  std::size_t offline = 0, live = 0, matched = 0;
+  std::vector<double> lengthDiffPct; // |live - offline| / offline, per matched stride
+};
+
+Compared streamAndCompare(const Recording& rec) {
+  const AnalysisResult offline = analyze(rec);
+  StreamingAnalyzer live(rec.rateHz);
+  // A stride given again (same side and start) replaces the one given before.
+  std::map<std::pair<int, long>, Stride> given;
+  auto take = [&](const StreamingAnalyzer::Update& u) {
+    for (const Stride& s : u.strides) given[{static_cast<int>(s.side), std::lround(s.startS * 1000.0)}] = s;
+  };
+  for (const Frame& f : rec.frames) take(live.push(f));
+  take(live.finish());
+  Compared c;
+  c.offline = offline.strides.size();
+  c.live = given.size();
+  for (const Stride& o : offline.strides) {
+    for (const auto& [key, s] : given) {
+      if (s.side != o.side || std::abs(s.startS - o.startS) > 0.05) continue;
+      ++c.matched;
+      if (std::isfinite(o.strideLengthM) && std::isfinite(s.strideLengthM) && o.strideLengthM > 0.2)
+        c.lengthDiffPct.push_back(100.0 * std::abs(s.strideLengthM - o.strideLengthM) / o.strideLengthM);
+      break;
+    }
+  }
+  return c;
+}
+
+} // namespace
+
+class TestLiveReal : public QObject {
+  Q_OBJECT
+private slots:
+  // Every real walk streamed: at least 90 % of the offline strides given live (the corridor walk
+  // gives 11 of 12: its first stride's stance is read differently in the 12 s window), at most one
+  // live stride more than offline (a walk's first stride from the standing, which offline leaves
+  // out), and the matched lengths within 1.5 % of the offline ones in the median over all walks
+  // (measured 0.5 %: the live window's alignment is the first pass only and its limb lengths come
+  // from the strides so far). The laps on their own, each within 2 % in the median (measured
+  // 0.2-0.9 %; 3-8 % before the history carried the heading).
+  void everyRealWalk_givesTheOfflineStridesLive() {
+    std::vector<double> allDiffPct;
+    std::size_t walks = 0;
+    for (const test::RealWalkFile& walk : test::realWalkFiles()) {
+      const Recording rec = io::readRecordingCsv(walk.csv.string());
+      const Compared c = streamAndCompare(rec);
+      if (c.offline == 0) continue; // not analysed offline either (no standing before the walking)
+      ++walks;
+      const double medianPct = c.lengthDiffPct.empty() ? kNaN : median(c.lengthDiffPct);
+      qInfo("%s: %zu offline, %zu live, %zu matched; lengths off by %.2f %% in the median", walk.name.c_str(),
+            c.offline, c.live, c.matched, medianPct);
+      QVERIFY2(10 * c.matched >= 9 * c.offline, walk.name.c_str());
+      QVERIFY2(c.live <= c.offline + 1, walk.name.c_str());
+      allDiffPct.insert(allDiffPct.end(), c.lengthDiffPct.begin(), c.lengthDiffPct.end());
+      // Marzia's laps: walks 12-23 are rectangles, 24-34 circles (docs/accuracy.md).
+      const bool lap = walk.set == "real-marzia" && walk.name >= "real-marzia/walk12";
+      if (lap) QVERIFY2(medianPct < 2.0, walk.name.c_str());
+    }
+    if (walks == 0) QSKIP("no real walks at ../shared/data (real-marzia, real-marpino-dev): nothing to judge");
+    qInfo("%zu walks: live stride lengths off the offline ones by %.2f %% in the median", walks, median(allDiffPct));
+    QVERIFY(median(allDiffPct) < 1.5);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestLiveReal)
+#include "test_live_real.moc"
