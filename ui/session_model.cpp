@@ -55,16 +55,15 @@ void SessionModel::appendLive(LiveAppend batch) {
   const bool gaitChanged = !batch.events.empty() || !batch.strides.empty() || !batch.footprints.empty() ||
                            batch.limbs.has_value() || batch.summary.has_value();
   result_.events.insert(result_.events.end(), batch.events.begin(), batch.events.end());
-  // A stride given again (core gives a stride before its closing toe off is found, and again
-  // complete) replaces the one shown; it is among the newest.
+  // A stride given again replaces the one shown (core gives a stride before its closing toe off
+  // is found, and again complete), and so does one of the same leg that overlaps it in time: a
+  // provisional stride on events that the aligned window read differently (pipeline.h, Update).
   for (const Stride& st : batch.strides) {
-    const auto same = std::find_if(result_.strides.rbegin(), result_.strides.rend(), [&](const Stride& g) {
-      return g.side == st.side && std::abs(g.startS - st.startS) < 1e-9;
+    constexpr double kSameS = 1e-9;
+    std::erase_if(result_.strides, [&](const Stride& g) {
+      return g.side == st.side && g.startS < st.endS - kSameS && g.endS > st.startS + kSameS;
     });
-    if (same != result_.strides.rend())
-      *same = st;
-    else
-      result_.strides.push_back(st);
+    result_.strides.push_back(st);
   }
   if (batch.limbs) result_.limbs = *batch.limbs;
   if (batch.summary) {

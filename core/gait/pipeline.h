@@ -53,7 +53,9 @@ public:
     std::vector<Pose> poses;
     std::vector<GaitEvent> events;
     // New strides and strides given again: one with the side and startS of a stride given
-    // before replaces it (each stride is given early, then complete).
+    // before replaces it (each stride is given early, then complete), and so does one of the
+    // same side that overlaps it in time (a provisional stride, given before the alignment, on
+    // events that the aligned window reads differently).
     std::vector<Stride> strides;
     std::optional<LimbLengths> limbs;   // set when the estimate changed
     std::optional<GaitSummary> summary; // over every stride so far, set when strides came

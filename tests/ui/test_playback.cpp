@@ -235,6 +235,42 @@ private slots:
     QCOMPARE(model.footprints()[1].groundM.y(), static_cast<float>(walk.footprints.at(1).positionM.y()));
   }
 
+  // A provisional stride (given before the alignment) that the aligned window reads on other
+  // events leaves the table when a stride of its leg that overlaps it comes: the live table
+  // never shows two strides of one leg over the same time. The other leg's and the adjacent
+  // stride (sharing only its strike) stay.
+  void live_aStrideOverlappingAProvisionalOneReplacesIt() {
+    SessionModel model;
+    const AnalysisResult walk = syntheticWalk(20.0);
+    model.beginLive(kRateHz, 0.0, "live");
+    const Stride first = walk.strides.at(0);
+    const auto other = std::find_if(walk.strides.begin(), walk.strides.end(), [&](const Stride& s) {
+      return s.side != first.side && s.startS < first.endS && s.endS > first.startS;
+    });
+    const auto next = std::find_if(walk.strides.begin(), walk.strides.end(), [&](const Stride& s) {
+      return s.side == first.side && std::abs(s.startS - first.endS) < 1e-9;
+    });
+    QVERIFY(other != walk.strides.end() && next != walk.strides.end());
+    LiveAppend provisional;
+    Stride misread = first; // the provisional window found both strikes 0.3 s late
+    misread.startS += 0.3;
+    misread.endS += 0.3;
+    provisional.strides = {misread, *other};
+    model.appendLive(std::move(provisional));
+    QCOMPARE(model.result().strides.size(), std::size_t(2));
+    LiveAppend aligned;
+    aligned.strides = {first};
+    model.appendLive(std::move(aligned));
+    const auto& shown = model.result().strides;
+    QCOMPARE(shown.size(), std::size_t(2)); // the misread one is gone, not kept beside it
+    QVERIFY(std::none_of(shown.begin(), shown.end(), [&](const Stride& s) { return s.startS == misread.startS; }));
+    QVERIFY(std::any_of(shown.begin(), shown.end(), [&](const Stride& s) { return s.startS == other->startS; }));
+    LiveAppend after;
+    after.strides = {*next};
+    model.appendLive(std::move(after));
+    QCOMPARE(model.result().strides.size(), std::size_t(3)); // sharing a strike is no overlap
+  }
+
   void live_followsUntilMovedAndJumpsBack() {
     SessionModel model;
     PlaybackController pc(&model);
