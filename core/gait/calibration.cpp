@@ -3,6 +3,9 @@
 #include "core/gait/math.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 
 namespace gt {
@@ -55,8 +58,44 @@ std::string shortWarning(bool atStart, const std::string& where, double atS, con
          " s): gyroscope offsets and the initial attitude are less accurate";
 }
 
+// Issue 10: a standing that no window gets below the stillness thresholds (an elderly patient
+// sways) still calibrates when it is far quieter than the walking after it. The walking's median
+// window spread times CleaningParams::restlessToWalkingRatio becomes the stillness threshold
+// (never below the absolute one), and the longest stretch before the walking that is still by
+// it calibrates, when it lasts minStandingS: the mean of a swaying rate over less than a couple of
+// sway periods is a poor offset. Only [begin, firstWalking) is searched, so the relaxed
+// thresholds never let the first steps in.
+std::optional<StandingCalibration> restlessStanding(const Recording& rec, std::size_t begin, std::size_t firstWalking,
+                                                    std::size_t end, const std::vector<bool>& walking,
+                                                    const CleaningParams& params) {
+  if (!(params.restlessToWalkingRatio > 0.0) || firstWalking <= begin) return std::nullopt;
+  const WindowSpread walkingSpread = medianSpread(rec, walking, firstWalking, end, params);
+  if (walkingSpread.workingSensors == 0) return std::nullopt;
+  CleaningParams relaxed = params;
+  const double ratio = params.restlessToWalkingRatio;
+  relaxed.stillGyrSdRadS = std::max(params.stillGyrSdRadS, ratio * std::sqrt(walkingSpread.gyrVarRad2S2));
+  relaxed.stillAccSdMs2 = std::max(params.stillAccSdMs2, ratio * std::sqrt(walkingSpread.accVarM2S4));
+  const std::vector<StandingCalibration> still =
+      stillStretches(rec, begin, firstWalking, relaxed, std::numeric_limits<double>::infinity());
+  const auto longest =
+      std::max_element(still.begin(), still.end(),
+                       [](const StandingCalibration& x, const StandingCalibration& y) { return x.stillS < y.stillS; });
+  if (longest == still.end() || longest->stillS < params.minStandingS) return std::nullopt;
+  return *longest;
+}
+
+std::string restlessWarning(const StandingCalibration& c, double atS, const CleaningParams& params) {
+  return "the standing still before the walking (" + fmt1(c.stillS) + " s from " + fmt1(atS) + " s; the guide asks " +
+         fmt1(params.preferredStandingS) + " s) was restless: the sensors swayed by up to " +
+         fixedDecimals(c.swayGyrSdRadS, 2) + " rad/s and " + fixedDecimals(c.swayAccSdMs2, 2) +
+         " m/s^2 (SD; still is below " + fixedDecimals(params.stillGyrSdRadS, 2) + " rad/s and " +
+         fixedDecimals(params.stillAccSdMs2, 2) +
+         " m/s^2): calibrated on it anyway, so gyroscope offsets, the initial attitude and every figure are less " +
+         "accurate; ask the patient to stand as still as they can before walking";
+}
+
 CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_t end, std::size_t firstWalking,
-                             std::size_t lastWalking, const CleaningParams& params) {
+                             std::size_t lastWalking, const std::vector<bool>& walking, const CleaningParams& params) {
   CalibrationSegment seg;
   seg.beginFrame = begin;
   seg.endFrame = end;
@@ -88,6 +127,13 @@ CalibrationSegment calibrate(const Recording& rec, std::size_t begin, std::size_
             return x.stillS < y.stillS;
           });
     if (chosen == still.end()) {
+      if (std::optional<StandingCalibration> restless =
+              restlessStanding(rec, begin, firstWalking, end, walking, params)) {
+        seg.standing = *restless;
+        seg.startsStanding = true;
+        seg.warnings.push_back(restlessWarning(seg.standing, rec.timeS(seg.standing.beginFrame), params));
+        return seg;
+      }
       seg.warnings.push_back("no standing still before the walking in " + whereNamed +
                              ": it is not analysed (the gyroscope offsets and the attitude would be " +
                              "guesses); record standing still for " + fmt1(params.preferredStandingS) +
@@ -126,7 +172,7 @@ std::vector<CalibrationSegment> calibrationSegments(const Recording& rec, const 
     while (firstWalking < k && !walking[firstWalking]) ++firstWalking;
     for (std::size_t f = firstWalking; f < k; ++f)
       if (walking[f]) lastWalking = f;
-    out.push_back(calibrate(rec, begin, k, firstWalking, lastWalking, params));
+    out.push_back(calibrate(rec, begin, k, firstWalking, lastWalking, walking, params));
     begin = k;
   }
   return out;

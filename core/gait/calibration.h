@@ -7,7 +7,10 @@
 // (CleaningParams::preferredStandingS) calibrates the orientation from its start on, else the
 // longest one; the walking before it is not analysed: it would rest on a guessed attitude and
 // unknown gyroscope offsets. A standing shorter than the guide asks is used with a warning that
-// says how long it lasted; a segment without any is not analysed.
+// says how long it lasted. A segment without any whose patient stood restlessly before the
+// walking (never below the stillness thresholds, but far quieter than the walking:
+// CleaningParams::restlessToWalkingRatio) is calibrated on that restless standing, with a warning
+// that gives its sway; a segment without either is not analysed.
 #pragma once
 
 #include "core/gait/cleaning.h"

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <sstream>
 
 namespace gt {
@@ -21,35 +23,46 @@ StandingDetector::StandingDetector(const CleaningParams& params, double rateHz)
     : p_(params), rateHz_(rateHz),
       window_(std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(params.stillWindowS * rateHz)))) {}
 
-bool StandingDetector::windowStill() const {
-  if (recent_.size() < window_) return false;
-  const double n = static_cast<double>(recent_.size());
-  int working = 0;
+namespace {
+template <typename It> WindowSpread spreadOf(It first, It last) {
+  WindowSpread out;
+  out.minGravityMs2 = std::numeric_limits<double>::infinity();
+  const double n = static_cast<double>(std::distance(first, last));
   for (int s = 0; s < kSegmentCount; ++s) {
     Eigen::Vector3d sumG = Eigen::Vector3d::Zero(), sumG2 = Eigen::Vector3d::Zero();
     Eigen::Vector3d sumA = Eigen::Vector3d::Zero(), sumA2 = Eigen::Vector3d::Zero();
-    for (const Frame& f : recent_) {
-      const Eigen::Vector3d g = gyrOf(f, s), a = accOf(f, s);
+    for (It f = first; f != last; ++f) {
+      const Eigen::Vector3d g = gyrOf(*f, s), a = accOf(*f, s);
       sumG += g;
       sumG2 += g.cwiseProduct(g);
       sumA += a;
       sumA2 += a.cwiseProduct(a);
     }
-    const Eigen::Vector3d varG = (sumG2 - sumG.cwiseProduct(sumG) / n) / (n - 1.0);
-    const Eigen::Vector3d varA = (sumA2 - sumA.cwiseProduct(sumA) / n) / (n - 1.0);
     // A MEMS sensor always shows some noise: one whose six channels do not change at all is dead
     // (findSensorFaults names it), and must not keep the other three from their calibration.
-    const bool dead = std::all_of(recent_.begin(), recent_.end(), [&](const Frame& f) {
-      return gyrOf(f, s) == gyrOf(recent_.front(), s) && accOf(f, s) == accOf(recent_.front(), s);
+    const bool dead = std::all_of(first, last, [&](const Frame& f) {
+      return gyrOf(f, s) == gyrOf(*first, s) && accOf(f, s) == accOf(*first, s);
     });
     if (dead) continue;
-    ++working;
-    if (varG.maxCoeff() > p_.stillGyrSdRadS * p_.stillGyrSdRadS) return false;
-    if (varA.maxCoeff() > p_.stillAccSdMs2 * p_.stillAccSdMs2) return false;
-    // A sensor reading no gravity at all is not standing still, it is not working.
-    if ((sumA / n).norm() < 0.5 * 9.80665) return false;
+    ++out.workingSensors;
+    const Eigen::Vector3d varG = (sumG2 - sumG.cwiseProduct(sumG) / n) / (n - 1.0);
+    const Eigen::Vector3d varA = (sumA2 - sumA.cwiseProduct(sumA) / n) / (n - 1.0);
+    out.gyrVarRad2S2 = std::max(out.gyrVarRad2S2, varG.maxCoeff());
+    out.accVarM2S4 = std::max(out.accVarM2S4, varA.maxCoeff());
+    out.minGravityMs2 = std::min(out.minGravityMs2, (sumA / n).norm());
   }
-  return working > 0;
+  return out;
+}
+} // namespace
+
+bool StandingDetector::windowStill() {
+  if (recent_.size() < window_) return false;
+  last_ = spreadOf(recent_.begin(), recent_.end());
+  if (last_.gyrVarRad2S2 > p_.stillGyrSdRadS * p_.stillGyrSdRadS) return false;
+  if (last_.accVarM2S4 > p_.stillAccSdMs2 * p_.stillAccSdMs2) return false;
+  // A sensor reading no gravity at all is not standing still, it is not working.
+  if (last_.minGravityMs2 < 0.5 * 9.80665) return false;
+  return last_.workingSensors > 0;
 }
 
 StandingCalibration StandingDetector::make(std::size_t endPosition) const {
@@ -62,6 +75,8 @@ StandingCalibration StandingDetector::make(std::size_t endPosition) const {
   c.endFrame = std::min(endPosition, runBegin_ + keep);
   c.durationS = static_cast<double>(c.endFrame - c.beginFrame) / rateHz_;
   c.stillS = static_cast<double>(std::max(endPosition, runBegin_) - runBegin_) / rateHz_;
+  c.swayGyrSdRadS = std::sqrt(runMaxGyrVar_);
+  c.swayAccSdMs2 = std::sqrt(runMaxAccVar_);
   for (int s = 0; s < kSegmentCount; ++s) {
     Eigen::Vector3d g = Eigen::Vector3d::Zero(), a = Eigen::Vector3d::Zero();
     for (std::size_t k = 0; k < keep && k < run_.size(); ++k) {
@@ -80,6 +95,12 @@ std::optional<StandingCalibration> StandingDetector::push(const Frame& frame, st
   recent_.push_back(frame);
   if (recent_.size() > window_) recent_.pop_front();
   const bool still = windowStill();
+  if (still) {
+    // The run starts (or goes on) with this window: its spread counts towards the run's sway.
+    const bool starts = !inRun_;
+    runMaxGyrVar_ = starts ? last_.gyrVarRad2S2 : std::max(runMaxGyrVar_, last_.gyrVarRad2S2);
+    runMaxAccVar_ = starts ? last_.accVarM2S4 : std::max(runMaxAccVar_, last_.accVarM2S4);
+  }
   if (!inRun_) {
     if (still) {
       inRun_ = true;
@@ -107,6 +128,31 @@ std::optional<StandingCalibration> StandingDetector::finish() {
     return make(runBegin_ + run_.size());
   }
   return std::nullopt;
+}
+
+WindowSpread medianSpread(const Recording& recording, const std::vector<bool>& mask, std::size_t begin, std::size_t end,
+                          const CleaningParams& params) {
+  const std::size_t window =
+      std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(params.stillWindowS * recording.rateHz)));
+  const std::size_t step = std::max<std::size_t>(1, window / 5);
+  std::vector<double> gyr, acc;
+  for (std::size_t k = std::max(begin + window, window) - 1; k < end && k < mask.size(); k += step) {
+    if (!mask[k]) continue;
+    const auto last = recording.frames.begin() + static_cast<std::ptrdiff_t>(k + 1);
+    const WindowSpread w = spreadOf(last - static_cast<std::ptrdiff_t>(window), last);
+    if (w.workingSensors == 0) continue;
+    gyr.push_back(w.gyrVarRad2S2);
+    acc.push_back(w.accVarM2S4);
+  }
+  WindowSpread out;
+  if (gyr.empty()) return out;
+  const auto mid = static_cast<std::ptrdiff_t>(gyr.size() / 2);
+  std::nth_element(gyr.begin(), gyr.begin() + mid, gyr.end());
+  std::nth_element(acc.begin(), acc.begin() + mid, acc.end());
+  out.gyrVarRad2S2 = gyr[static_cast<std::size_t>(mid)];
+  out.accVarM2S4 = acc[static_cast<std::size_t>(mid)];
+  out.workingSensors = 1;
+  return out;
 }
 
 StandingCalibration detectStanding(const Recording& recording, const CleaningParams& params) {

@@ -29,6 +29,14 @@ struct CleaningParams {
   // and far below walking (shank rates of several rad/s).
   double stillGyrSdRadS = 0.05;
   double stillAccSdMs2 = 0.2;
+  // A standing that never gets below those thresholds (an elderly patient sways) still calibrates,
+  // with a warning, when it is far quieter than the walking after it: its 0.5 s windows' SD at
+  // most this fraction of the walking's median (calibration.h). The shared real walks' quietest
+  // 2 s of standing reach 0.030 of their walking (walk24, which no absolute threshold passes,
+  // and walk09 among those that calibrate today); the walking's own quietest windows are 0.10
+  // of it or more; 0.05 is 1.7 times the first and half the second (docs/accuracy.md, "A restless
+  // standing calibrates"). 0: the absolute thresholds only.
+  double restlessToWalkingRatio = 0.05;
   double settleMarginS = 0.2;           // trimmed from the end of the standing period: motion onset
   double lowPassCutoffHz = 12.0;        // 2nd-order Butterworth on the signals events are found in
   bool zeroPhaseOffline = true;         // offline runs it forwards and backwards (no delay)
@@ -44,7 +52,27 @@ struct StandingCalibration {
   double stillS = 0.0;                                      // how long the sensors were still, to the first movement
   std::array<Eigen::Vector3d, kSegmentCount> gyrBiasRadS{}; // mean rate while still
   std::array<Eigen::Vector3d, kSegmentCount> gravitySensorMs2{}; // mean specific force while still
+  // The largest window SD seen while it was still (worst axis of the working sensors): how
+  // restless the standing was.
+  double swayGyrSdRadS = 0.0;
+  double swayAccSdMs2 = 0.0;
 };
+
+// How much the sensors move over one stillness window (CleaningParams::stillWindowS): the
+// largest per-axis standard deviation over the working sensors (one whose six channels do not
+// change at all is dead and left out), and the smallest mean specific force among them.
+struct WindowSpread {
+  double gyrVarRad2S2 = 0.0; // variances: the thresholds compare squares
+  double accVarM2S4 = 0.0;
+  double minGravityMs2 = 0.0;
+  int workingSensors = 0;
+};
+
+// The median spread of the windows ending at the frames of [begin, end) that `mask` marks
+// (the walking), sampled every fifth of a window; workingSensors is 1 when any window counted,
+// 0 (and the spreads 0) when none did.
+WindowSpread medianSpread(const Recording& recording, const std::vector<bool>& mask, std::size_t begin, std::size_t end,
+                          const CleaningParams& params);
 
 // Finds the still stretch at the start of a stream, frame by frame, so the same code serves a
 // recording and a live stream. It reports once, when the first movement after the still stretch
@@ -62,7 +90,7 @@ public:
   bool gaveUp() const { return done_ && !inRun_ && run_.empty(); }
 
 private:
-  bool windowStill() const;
+  bool windowStill();
   StandingCalibration make(std::size_t endPosition) const;
 
   CleaningParams p_;
@@ -73,6 +101,8 @@ private:
   bool done_ = false;
   std::size_t runBegin_ = 0;
   std::vector<Frame> run_; // frames of the still run (bounded by the run: at most a minute is kept)
+  WindowSpread last_{};    // of the window just judged
+  double runMaxGyrVar_ = 0.0, runMaxAccVar_ = 0.0;
 };
 
 // The whole recording at once: the detector above over its frames. When no still stretch starts

@@ -194,6 +194,9 @@ void cleaningFields(Table& t) {
       .number(GT_MEMBER(stillWindowS), "s", "window over which stillness is judged")
       .number(GT_MEMBER(stillGyrSdRadS), "rad/s", "still: the window's angular-rate SD below this on every axis")
       .number(GT_MEMBER(stillAccSdMs2), "m/s^2", "still: the window's acceleration SD below this on every axis")
+      .number(GT_MEMBER(restlessToWalkingRatio), "1",
+              "no still standing before the walking: a restless one whose window SDs stay below this fraction of the "
+              "walking's calibrates, with a warning (0: never)")
       .number(GT_MEMBER(settleMarginS), "s", "trimmed from the end of the standing period (motion onset)")
       .number(GT_MEMBER(lowPassCutoffHz), "Hz", "cut-off of the Butterworth low-pass on the event signals")
       .flag(GT_MEMBER(zeroPhaseOffline), "offline, run the low-pass forwards and backwards (no delay)")
