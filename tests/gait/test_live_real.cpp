@@ -25,6 +25,7 @@ namespace {
 
 struct Compared {
   std::size_t offline = 0, live = 0, matched = 0;
+  bool restlessStanding = false;     // offline calibrated on a restless standing
   std::vector<double> lengthDiffPct; // |live - offline| / offline, per matched stride
 };
 
@@ -40,6 +41,8 @@ Compared streamAndCompare(const Recording& rec) {
   take(live.finish());
   Compared c;
   c.offline = offline.strides.size();
+  c.restlessStanding = std::any_of(offline.warnings.begin(), offline.warnings.end(),
+                                   [](const std::string& w) { return w.find("was restless") != std::string::npos; });
   c.live = given.size();
   for (const Stride& o : offline.strides) {
     for (const auto& [key, s] : given) {
@@ -72,6 +75,12 @@ private slots:
       const Recording rec = io::readRecordingCsv(walk.csv.string());
       const Compared c = streamAndCompare(rec);
       if (c.offline == 0) continue; // not analysed offline either (no standing before the walking)
+      if (c.restlessStanding) {
+        // Offline calibrates on a restless standing by the walking that follows it; the live
+        // path decides before any walking and waits for a still one (docs/definitions.md).
+        qInfo("%s: calibrated offline on a restless standing, which the live path does not take", walk.name.c_str());
+        continue;
+      }
       ++walks;
       const double medianPct = c.lengthDiffPct.empty() ? kNaN : median(c.lengthDiffPct);
       qInfo("%s: %zu offline, %zu live, %zu matched; lengths off by %.2f %% in the median", walk.name.c_str(),
