@@ -51,11 +51,19 @@ std::optional<LengthEquation> equationOf(const PerSide<LegTrack>& legs, const St
   const std::size_t j = ref.j, c = *ref.other;
   const std::vector<StanceToStance>& sl = S.integrations;
   const std::vector<StanceToStance>& ol = O.integrations;
-  if (c >= ol.size() || !ol[c].valid || !ol[c - 1].valid) return std::nullopt;
+  // The other foot's last stance, when it lasts to the end of the recording, has no integration
+  // after it: that foot has stopped, and from its strike on its ankle stays where it stands. The
+  // last stride of a walk from standing to standing keeps its row (a 5 m walk of six strides has
+  // five rows without it, one short of SpatialParams::minStridesForEstimate).
+  const double lastFrame = static_cast<double>(heading.size()) - 1.0;
+  const bool otherStopped = c == ol.size() && c + 1 == O.stances.size() && O.stances[c].toeOffPos >= lastFrame;
+  if (c - 1 >= ol.size() || !ol[c - 1].valid || (!otherStopped && (c >= ol.size() || !ol[c].valid)))
+    return std::nullopt;
   const double tc = O.stances[c].footStrikePos, tb = S.stances[j + 1].footStrikePos;
   const Eigen::Vector3d dS = sl[j].ankleAt(tc) - sl[j].startFlatM;
   const Eigen::Vector3d dObackTc = ol[c - 1].ankleAt(tc) - ol[c - 1].endFlatM;
-  const Eigen::Vector3d dO = ol[c].ankleAt(tb) - ol[c].startFlatM;
+  const Eigen::Vector3d dO =
+      otherStopped ? Eigen::Vector3d::Zero() : Eigen::Vector3d(ol[c].ankleAt(tb) - ol[c].startFlatM);
   const Eigen::Vector3d dSbackTb = sl[j].ankleAt(tb) - sl[j].endFlatM;
   const Eigen::Vector3d stride = *strideVector(legs, ref);
   const Eigen::Vector3d e = stride.normalized();
