@@ -11,8 +11,8 @@
 //   event_detectors [--data DIR] [--no-sim] [--choose RULE] [--mean-correction] [--set NAME=VALUE]... [--dump WALK]
 //
 // --set tries an events parameter on the default (fs_search, to_search, rise, rise_abs, swing_fraction,
-// impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr) or any parameter of the
-// table by its name (gaittracker-cli params); --dump prints
+// end_fraction, impact_after, impact_before, impact, min_peak, walking_rate, to_corr, fs_corr) or any
+// parameter of the table by its name (gaittracker-cli params); --dump prints
 // one walk's reference and found events (e.g. "dev/walk08", "sim/normal 0.2 m/s").
 #include "benchmarks/accuracy/compare.h"
 #include "core/gait/params.h"
@@ -428,6 +428,8 @@ int main(int argc, char** argv) {
         e.toeOffRiseRadS = value;
       else if (key == "swing_fraction")
         e.swingPeakFraction = value;
+      else if (key == "end_fraction")
+        e.endSwingPeakFraction = value;
       else if (key == "impact_after")
         e.impactSearchAfterS = value;
       else if (key == "impact_before")
@@ -593,7 +595,8 @@ int main(int argc, char** argv) {
 
   // Leave one subject out over the real walks. For our rule the constants left are the
   // toe-off rise fraction, the foot-strike search window, how long after the rate's trough the
-  // heel's impact is looked for, and the two timing corrections: for
+  // heel's impact is looked for, the share of the typical swing a leg's last swing may reach
+  // (the step into standing; the regular share: none smaller), and the two timing corrections: for
   // each held-out subject, the grid point with the lowest training cost (per subject, the median
   // absolute errors of both events plus 1 ms per per cent of events missed or extra, averaged
   // over the subjects) and the corrections of that grid point (minus the median over subjects of
@@ -628,17 +631,21 @@ int main(int argc, char** argv) {
       for (double riseAbs : values({0.0, 0.15, 0.3}, base.events.toeOffRiseRadS)) {
         for (double fsSearch : values({0.3, 0.45}, base.events.footStrikeSearchCycles)) {
           for (double impactAfter : values({0.10, 0.14}, base.events.impactSearchAfterS)) {
-            Candidate c;
-            c.params = base;
-            c.params.events.toeOffRiseFraction = rise;
-            c.params.events.toeOffRiseRadS = riseAbs;
-            c.params.events.footStrikeSearchCycles = fsSearch;
-            c.params.events.impactSearchAfterS = impactAfter;
-            c.name = std::string(shankEventRuleName(base.events.rule)) + " rise " + fmt(rise, 2) + " or " +
-                     fmt(riseAbs, 2) + " rad/s, FS search " + fmt(fsSearch, 2) + " cycle, impact within " +
-                     fmt(1000.0 * impactAfter, 0) + " ms";
-            for (const Walk& w : walks) c.scores.push_back(w.simulated ? Score{} : score(w, c.params));
-            grid.push_back(std::move(c));
+            for (double endFraction :
+                 values({base.events.swingPeakFraction, 0.25, 0.15}, base.events.endSwingPeakFraction)) {
+              Candidate c;
+              c.params = base;
+              c.params.events.endSwingPeakFraction = endFraction;
+              c.params.events.toeOffRiseFraction = rise;
+              c.params.events.toeOffRiseRadS = riseAbs;
+              c.params.events.footStrikeSearchCycles = fsSearch;
+              c.params.events.impactSearchAfterS = impactAfter;
+              c.name = std::string(shankEventRuleName(base.events.rule)) + " rise " + fmt(rise, 2) + " or " +
+                       fmt(riseAbs, 2) + " rad/s, FS search " + fmt(fsSearch, 2) + " cycle, impact within " +
+                       fmt(1000.0 * impactAfter, 0) + " ms, end swings from " + fmt(endFraction, 2);
+              for (const Walk& w : walks) c.scores.push_back(w.simulated ? Score{} : score(w, c.params));
+              grid.push_back(std::move(c));
+            }
           }
         }
       }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 namespace gt {
 
@@ -132,16 +133,51 @@ double typicalSwingPeakRadS(const std::vector<double>& lateralRateRadS, const st
 
 // Swing peaks: local maxima of the forward rate while walking, above `threshold` (a share of
 // the typical peak), greedy by height with one swing per half cycle at most; in time order.
+// After the leg's last of them, the largest candidate above `endThreshold` half a cycle to 1.6
+// cycles later is a swing too: the step into standing swings less than the strides before it
+// (an elderly walker's closing step reaches a third of them), and the leg takes it where its
+// next stride would be, or a little later as the walk slows. Farther away (the 1.6 cycles that
+// also mark two strides merged into one) a motion is no step of this walk. The first step off
+// standing is left to the regular share: a slow first step turns the shank forward while the
+// foot is still unloading (marpino-dev walk16: 150 ms before its foot sensor moves), and its
+// toe off would come early.
 std::vector<std::size_t> shankSwingPeaks(const std::vector<double>& lateralRateRadS, const std::vector<bool>& walking,
-                                         double cycleSamples, double threshold, const EventParams& params,
-                                         std::size_t begin, std::size_t end) {
+                                         double cycleSamples, double threshold, double endThreshold,
+                                         const EventParams& params, std::size_t begin, std::size_t end) {
   const std::vector<std::size_t> candidates = swingCandidates(lateralRateRadS, walking, params, begin, end);
   // Greedy by height: one swing per half cycle at most.
   std::vector<std::size_t> byHeight;
   for (std::size_t k : candidates) {
     if (lateralRateRadS[k] >= threshold) byHeight.push_back(k);
   }
-  return tallestSeparated(lateralRateRadS, std::move(byHeight), 0.5 * cycleSamples);
+  std::vector<std::size_t> peaks = tallestSeparated(lateralRateRadS, std::move(byHeight), 0.5 * cycleSamples);
+  if (peaks.empty() || !(endThreshold < threshold)) return peaks;
+  // A swing turns the shank forward for as long as the foot is in the air; a wobble in stance
+  // (the weight shifted as the walker settles, or before a first step: the simulator's 0.2 m/s
+  // walk) for a moment: the last swing lasts at least half the leg's typical forward turn.
+  const auto forwardSamples = [&](std::size_t k) {
+    std::size_t lo = k, hi = k;
+    while (lo > begin && lateralRateRadS[lo - 1] > 0.0) --lo;
+    while (hi + 1 < end && lateralRateRadS[hi + 1] > 0.0) ++hi;
+    return static_cast<double>(hi - lo + 1);
+  };
+  std::vector<double> spans;
+  for (std::size_t k : peaks) spans.push_back(forwardSamples(k));
+  const double minSpan = 0.5 * median(spans);
+  const auto closing = [&](double from, double to) { // the largest such candidate, from <= k <= to
+    std::optional<std::size_t> best;
+    for (std::size_t k : candidates) {
+      const auto pos = static_cast<double>(k);
+      if (pos < from || pos > to || lateralRateRadS[k] < endThreshold || lateralRateRadS[k] >= threshold) continue;
+      if (forwardSamples(k) < minSpan) continue;
+      if (!best || lateralRateRadS[k] > lateralRateRadS[*best]) best = k;
+    }
+    return best;
+  };
+  const auto last = static_cast<double>(peaks.back());
+  const std::optional<std::size_t> after = closing(last + 0.5 * cycleSamples, last + 1.6 * cycleSamples);
+  if (after) peaks.push_back(*after);
+  return peaks;
 }
 
 // Motions of the shank that gave no stride. Within a cycle of walking and outside the measured
@@ -297,8 +333,9 @@ SideEventPositions oursShankEvents(const std::vector<double>& lateralRateRadS, c
   const double typical = typicalSwingPeakRadS(lateralRateRadS, walking, cycleSamples, params, begin, end);
   if (!std::isfinite(typical)) return out;
   const double threshold = std::max(params.minSwingPeakRadS, params.swingPeakFraction * typical);
+  const double endThreshold = std::max(params.minSwingPeakRadS, params.endSwingPeakFraction * typical);
   const std::vector<std::size_t> peaks =
-      shankSwingPeaks(lateralRateRadS, walking, cycleSamples, threshold, params, begin, end);
+      shankSwingPeaks(lateralRateRadS, walking, cycleSamples, threshold, endThreshold, params, begin, end);
   std::vector<std::pair<double, double>> explained; // the swings measured or reported, toe off to foot strike
   const auto toSearch = static_cast<std::size_t>(params.toeOffSearchCycles * cycleSamples);
   const auto fsSearch = static_cast<std::size_t>(params.footStrikeSearchCycles * cycleSamples);

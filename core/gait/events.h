@@ -51,7 +51,12 @@ struct EventParams {
   double maxCycleS = 3.0;
   double walkingRateRadS = 0.6; // shank rate RMS over a second above this is walking
   double minSwingPeakRadS = 0.5;
-  double swingPeakFraction = 0.35;      // of the typical swing peak: smaller peaks are not strides
+  double swingPeakFraction = 0.35; // of the typical swing peak: smaller peaks are not strides
+  // ... except a leg's last swing (the step into standing), when above this share, lasting at
+  // least half the leg's typical swing, and where the leg's next stride would be (events.cpp
+  // shankSwingPeaks). At or above swingPeakFraction: none. Chosen leaving one subject out of
+  // {0.35, 0.25, 0.15}: 16 of 17 folds and all subjects take 0.15 (docs/accuracy.md, fifth round).
+  double endSwingPeakFraction = 0.15;
   double toeOffSearchCycles = 0.5;      // before the swing peak (a slow, stiff leg rises long)
   double footStrikeSearchCycles = 0.45; // after the swing peak (a slow leg peaks early in its swing)
   // Foot strike refined to the heel's impact: the largest jolt of the shank's specific force

@@ -273,6 +273,8 @@ void eventsFields(Table& t) {
       .number(GT_MEMBER(walkingRateRadS), "rad/s", "shank rate RMS over a second above this is walking")
       .number(GT_MEMBER(minSwingPeakRadS), "rad/s", "smallest swing peak of the shank's rate")
       .number(GT_MEMBER(swingPeakFraction), "1", "of the typical swing peak: smaller peaks are not strides")
+      .number(GT_MEMBER(endSwingPeakFraction), "1",
+              "of the typical swing peak: a leg's last swing (into standing) may be this small")
       .number(GT_MEMBER(toeOffSearchCycles), "cycles", "toe off searched this many cycles before the swing peak")
       .number(GT_MEMBER(footStrikeSearchCycles), "cycles", "foot strike searched this many cycles after the swing peak")
       .flag(GT_MEMBER(refineFootStrikeByImpact), "move each foot strike to the heel's impact")

@@ -166,8 +166,9 @@ QString describe(const AnalysisResult& r) {
 class TestEventsReal : public QObject {
   Q_OBJECT
   // Every stride of a walk's foot sensors (real steps only) measured, or reported as giving no
-  // stride; no measured stride spans two of its steps. `present` false when the walk is absent.
-  void strides_foundOrReported(const std::string& name, bool& present) {
+  // stride; no measured stride spans two of its steps. `present` false when the walk is absent;
+  // `strides` and `found` the foot sensors' strides and those measured.
+  void strides_foundOrReported(const std::string& name, bool& present, int& strides, int& found) {
     const auto walks = realWalks();
     const auto it = std::find_if(walks.begin(), walks.end(), [&](const RealWalk& w) { return w.name == name; });
     present = it != walks.end() && fs::exists(feetOf(*it));
@@ -175,7 +176,9 @@ class TestEventsReal : public QObject {
     const eval::FeetRecording feet = eval::readFeetCsv(feetOf(*it).string());
     const eval::FootReference foot = eval::footReference(feet);
     const AnalysisResult r = analyze(io::readRecordingCsv(it->csv.string()), PipelineParams{});
-    int strides = 0, found = 0, reported = 0, unjudged = 0;
+    strides = 0;
+    found = 0;
+    int reported = 0, unjudged = 0;
     for (Side side : kBothSides) {
       std::vector<FootSwing> real;
       for (const FootSwing& s : footSwings(feet, foot.feet[side == Side::Left ? 0 : 1], side))
@@ -300,11 +303,16 @@ private slots:
 
   // The slowest elderly walk (real-marpino-dev walk06, 5 m in 8.7 s, the left foot dragged): every
   // stride of its foot sensors (from one step's landing to the next's, real steps only) measured
-  // or reported.
+  // or reported; and all but one measured. Its closing steps into standing swing the shanks below
+  // the regular share of the walk's strides (35 %; the left one 1.77 of 5.45 rad/s): they are
+  // measured as each leg's last swing (EventParams::endSwingPeakFraction), which gave 10 of 11
+  // where the regular share alone gave 9 and reported 2 (issue 11).
   void slowestElderlyWalk_everyStride_foundOrReported() {
     bool present = false;
-    strides_foundOrReported("real-marpino-dev/walk06", present);
+    int strides = 0, found = 0;
+    strides_foundOrReported("real-marpino-dev/walk06", present, strides, found);
     if (!present) QSKIP("real-marpino-dev/walk06 is not at ../shared/data: nothing to judge");
+    QVERIFY2(found >= strides - 1, qPrintable(QString("%1 of %2 strides measured").arg(found).arg(strides)));
   }
 
   // The walks with sticks and leg braces (walk01, walk02; their switches are unreliable): the
@@ -313,7 +321,8 @@ private slots:
   void sticksAndBraces_strides_countedByFootSensors() {
     for (const char* name : {"real-marpino-dev/walk01", "real-marpino-dev/walk02"}) {
       bool present = false;
-      strides_foundOrReported(name, present);
+      int strides = 0, found = 0;
+      strides_foundOrReported(name, present, strides, found);
       if (QTest::currentTestFailed()) return;
       if (!present) QSKIP(qPrintable(QString("%1 is not at ../shared/data: nothing to judge").arg(name)));
     }
